@@ -1,0 +1,48 @@
+package lagrange;
+
+/** The checks of {@link Neville}'s input, in one place, each message naming the problem and index. */
+final class Validation {
+
+    private Validation() {
+    }
+
+    /** Nodes must be given, non-empty, finite and pairwise distinct. O(n^2). */
+    static void requireNodes(double[] ts) {
+        if (ts == null) {
+            throw new IllegalArgumentException("ts (the nodes) is null");
+        }
+        if (ts.length == 0) {
+            throw new IllegalArgumentException("ts (the nodes) is empty: at least one constraint is needed");
+        }
+        for (int i = 0; i < ts.length; i++) {
+            requireFinite(ts[i], "ts[" + i + "]");
+            for (int k = 0; k < i; k++) {
+                if (ts[k] == ts[i]) {
+                    throw new IllegalArgumentException("ts[" + k + "] and ts[" + i + "] are equal ("
+                            + ts[i] + "): the nodes must be distinct");
+                }
+            }
+        }
+    }
+
+    /** Nodes as in {@link #requireNodes(double[])}, and one finite value per node. */
+    static void requireNodes(double[] ts, double[] ps) {
+        requireNodes(ts);
+        if (ps == null) {
+            throw new IllegalArgumentException("ps (the values) is null");
+        }
+        if (ps.length != ts.length) {
+            throw new IllegalArgumentException("ts has " + ts.length + " nodes but ps has "
+                    + ps.length + " values: they must be of the same length");
+        }
+        for (int i = 0; i < ps.length; i++) {
+            requireFinite(ps[i], "ps[" + i + "]");
+        }
+    }
+
+    static void requireFinite(double x, String name) {
+        if (!Double.isFinite(x)) {
+            throw new IllegalArgumentException(name + " is " + x + ": it must be a finite number");
+        }
+    }
+}
