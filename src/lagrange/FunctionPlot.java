@@ -1,0 +1,210 @@
+package lagrange;
+
+import java.util.Arrays;
+import lagrange.Neville.Method;
+
+/**
+ * Part A of the lecture: constraints (t, y) in window pixels that the user selects and drags, and
+ * the polynomial through the first n of them sampled at every pixel column. The samples are
+ * computed again only after an edit, when they are next asked for.
+ */
+public final class FunctionPlot implements Mode {
+
+    /** Keys '0'..'9' reach every constraint, and the recursion (2^n calls a sample) stays fast. */
+    public static final int MAX_CONSTRAINTS = 10;
+
+    private static final double[] LECTURE_TS = {10, 100, 200, 400, 590};
+    private static final double[] LECTURE_YS = {500, 300, 200, 400, 300};
+
+    private final double width;
+    private final double height;
+    private final double[] ts = new double[MAX_CONSTRAINTS];
+    private final double[] ys = new double[MAX_CONSTRAINTS];
+    private int count;
+    private int n;
+    private int selected = -1;
+    private Method method = Method.RECURSIVE;
+    private double lastX;
+    private double lastY;
+    private String notice = "";
+
+    private final double[] columns;
+    private final double[] curve;
+    private boolean stale = true;
+    private String curveProblem = "";
+
+    /** A plot over a window of the given size in pixels, with the lecture's five constraints. */
+    public FunctionPlot(int width, int height) {
+        if (width < 1 || height < 1) {
+            throw new IllegalArgumentException("window " + width + "x" + height + " is empty");
+        }
+        this.width = width;
+        this.height = height;
+        columns = new double[width];
+        Arrays.setAll(columns, x -> x);
+        curve = new double[width];
+        count = LECTURE_TS.length;
+        n = count;
+        System.arraycopy(LECTURE_TS, 0, ts, 0, count);
+        System.arraycopy(LECTURE_YS, 0, ys, 0, count);
+    }
+
+    @Override
+    public String name() {
+        return "function plot";
+    }
+
+    @Override
+    public String help() {
+        return "click+drag: move the nearest point   0-9: select   r/i: recursive/iterative   "
+                + ",/.: fewer/more points   p: snap picture   TAB: next mode";
+    }
+
+    @Override
+    public void press(double x, double y) {
+        notice = "";
+        selected = nearest(x, y);
+        lastX = x;
+        lastY = y;
+    }
+
+    @Override
+    public void drag(double x, double y) {
+        if (selected >= 0) {
+            // move by the mouse's step, so the point keeps where it was grabbed; never off the window
+            ts[selected] = clamp(ts[selected] + x - lastX, width - 1);
+            ys[selected] = clamp(ys[selected] + y - lastY, height - 1);
+            stale = true;
+        }
+        lastX = x;
+        lastY = y;
+    }
+
+    @Override
+    public void key(char key, double mouseX, double mouseY) {
+        notice = "";
+        if (key >= '0' && key <= '9') {
+            int digit = key - '0';
+            if (digit < n) {
+                selected = digit;
+            } else {
+                notice = "there is no point " + digit + ": points 0.." + (n - 1) + " are in use";
+            }
+        } else if (key == 'r' || key == 'i') {
+            method = key == 'r' ? Method.RECURSIVE : Method.ITERATIVE;
+            stale = true;
+        } else if (key == ',') {
+            setN(n - 1);
+        } else if (key == '.') {
+            more(mouseX, mouseY);
+        }
+    }
+
+    private void setN(int wanted) {
+        n = Math.max(1, Math.min(wanted, count));
+        if (selected >= n) {
+            selected = -1;
+        }
+        stale = true;
+    }
+
+    /** '.' shows the next hidden point, or when all are in use appends one at the mouse. */
+    private void more(double x, double y) {
+        if (n < count) {
+            setN(n + 1);
+            return;
+        }
+        if (count == MAX_CONSTRAINTS) {
+            notice = "at most " + MAX_CONSTRAINTS + " points (keys 0-9)";
+            return;
+        }
+        double t = clamp(x, width - 1);
+        for (int i = 0; i < count; i++) {
+            if (ts[i] == t) {
+                notice = "no point added: point " + i + " already has t = " + format(t);
+                return;
+            }
+        }
+        ts[count] = t;
+        ys[count] = clamp(y, height - 1);
+        selected = count++;
+        setN(count);
+    }
+
+    /**
+     * The polynomial's value at every pixel column x = 0..width-1, or null when it has none
+     * (two constraints in use share a t; {@link #message()} says which). The array is the
+     * model's own, refreshed only after an edit: read it, do not keep or change it.
+     */
+    public double[] curve() {
+        if (stale) {
+            stale = false;
+            try {
+                Neville.sample(method, Arrays.copyOf(ts, n), Arrays.copyOf(ys, n), columns, curve);
+                curveProblem = "";
+            } catch (IllegalArgumentException e) {
+                curveProblem = "no curve: " + e.getMessage() + "; drag one point aside";
+            }
+        }
+        return curveProblem.isEmpty() ? curve : null;
+    }
+
+    @Override
+    public String message() {
+        curve();
+        return notice.isEmpty() ? curveProblem : notice;
+    }
+
+    /** The constraint nearest (x, y) among those in use. */
+    private int nearest(double x, double y) {
+        int best = 0;
+        for (int i = 1; i < n; i++) {
+            if (Math.hypot(ts[i] - x, ys[i] - y) < Math.hypot(ts[best] - x, ys[best] - y)) {
+                best = i;
+            }
+        }
+        return best;
+    }
+
+    private static double clamp(double v, double max) {
+        return Math.max(0, Math.min(v, max));
+    }
+
+    private static String format(double v) {
+        return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
+    }
+
+    /** How many constraints the polynomial goes through (the first n). */
+    public int n() {
+        return n;
+    }
+
+    /** How many constraints there are, in use or hidden. */
+    public int count() {
+        return count;
+    }
+
+    /** The selected constraint, or -1 if none is. */
+    public int selected() {
+        return selected;
+    }
+
+    public Method method() {
+        return method;
+    }
+
+    public double t(int i) {
+        return ts[check(i)];
+    }
+
+    public double y(int i) {
+        return ys[check(i)];
+    }
+
+    private int check(int i) {
+        if (i < 0 || i >= count) {
+            throw new IllegalArgumentException("no constraint " + i + " of " + count);
+        }
+        return i;
+    }
+}

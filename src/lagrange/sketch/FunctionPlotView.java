@@ -1,0 +1,101 @@
+package lagrange.sketch;
+
+import lagrange.FunctionPlot;
+import lagrange.Mode;
+import lagrange.Neville.Method;
+import processing.core.PConstants;
+import processing.core.PGraphics;
+import processing.data.JSONArray;
+import processing.data.JSONObject;
+
+/** Draws Part A: the polynomial, red when recursive and green when iterative, and its constraints. */
+final class FunctionPlotView implements View {
+
+    static final int RECURSIVE_COLOUR = 0xFFE00000;
+    static final int ITERATIVE_COLOUR = 0xFF00A000;
+    static final int SELECTED_COLOUR = 0xFF1060FF;
+    static final float DISK_DIAMETER = 20;
+    private static final float CURVE_WEIGHT = 2.5f;
+
+    private final FunctionPlot plot;
+    private final Fonts fonts;
+
+    FunctionPlotView(FunctionPlot plot, Fonts fonts) {
+        this.plot = plot;
+        this.fonts = fonts;
+    }
+
+    @Override
+    public Mode mode() {
+        return plot;
+    }
+
+    static int colour(Method method) {
+        return method == Method.RECURSIVE ? RECURSIVE_COLOUR : ITERATIVE_COLOUR;
+    }
+
+    @Override
+    public void draw(PGraphics g) {
+        double[] curve = plot.curve();
+        if (curve != null) {
+            g.noFill();
+            g.stroke(colour(plot.method()));
+            g.strokeWeight(CURVE_WEIGHT);
+            g.beginShape();
+            for (int x = 0; x < curve.length; x++) {
+                g.vertex(x, onCanvas(curve[x], g.height));
+            }
+            g.endShape();
+        }
+        drawConstraints(g);
+        g.textFont(fonts.text);
+        g.textAlign(PConstants.LEFT, PConstants.BASELINE);
+        g.fill(colour(plot.method()));
+        String selected = plot.selected() < 0 ? "none (press a point or 0-9)" : Integer.toString(plot.selected());
+        g.text("method: " + plot.method().label() + "   n = " + plot.n() + " points   selected: " + selected,
+                10, Header.STATUS_BASELINE);
+    }
+
+    /**
+     * Samples are one column apart, so a sample far above or below the window only decides that
+     * its segment leaves the window within one column: pulling it to a height's distance keeps
+     * the drawing the same and spares Java2D coordinates it rasterises slowly.
+     */
+    private static float onCanvas(double y, int height) {
+        return (float) Math.max(-height, Math.min(y, 2.0 * height));
+    }
+
+    private void drawConstraints(PGraphics g) {
+        g.textFont(fonts.text);
+        g.textAlign(PConstants.CENTER, PConstants.CENTER);
+        for (int i = 0; i < plot.n(); i++) {
+            float t = (float) plot.t(i);
+            float y = (float) plot.y(i);
+            if (i == plot.selected()) {
+                g.noFill();
+                g.stroke(SELECTED_COLOUR);
+                g.strokeWeight(3);
+                g.ellipse(t, y, DISK_DIAMETER + 10, DISK_DIAMETER + 10);
+            }
+            g.stroke(0);
+            g.strokeWeight(1.5f);
+            g.fill(255);
+            g.ellipse(t, y, DISK_DIAMETER, DISK_DIAMETER);
+            g.fill(0);
+            g.text(i, t, y - 1);
+        }
+    }
+
+    @Override
+    public JSONObject snapshot() {
+        JSONArray constraints = new JSONArray();
+        for (int i = 0; i < plot.count(); i++) {
+            constraints.append(new JSONObject().setDouble("t", plot.t(i)).setDouble("y", plot.y(i)));
+        }
+        return new JSONObject()
+                .setString("mode", plot.name())
+                .setJSONArray("constraints", constraints)
+                .setInt("n", plot.n())
+                .setString("method", plot.method().label());
+    }
+}

@@ -1,0 +1,80 @@
+package lagrange.sketch;
+
+import java.util.List;
+import lagrange.FunctionPlot;
+import lagrange.Mode;
+import processing.core.PApplet;
+
+/**
+ * The window: it hands each event to the current mode's model as plain numbers, and each frame
+ * asks the mode's view to draw. TAB goes to the next mode; 'p' snaps a picture in every mode.
+ */
+public class Sketch extends PApplet {
+
+    static final int SIZE = 600;
+
+    private List<View> views;
+    private int current;
+    private Header header;
+    private Snapshots snapshots;
+    private String notice = "";
+
+    public static void main(String[] args) {
+        PApplet.main(Sketch.class, args);
+    }
+
+    @Override
+    public void settings() {
+        size(SIZE, SIZE);
+        smooth(4);
+    }
+
+    @Override
+    public void setup() {
+        Fonts fonts = new Fonts(this);
+        header = new Header(this, fonts);
+        surface.setTitle(header.title);
+        snapshots = new Snapshots(sketchFile("pictures"));
+        views = List.of(new FunctionPlotView(new FunctionPlot(width, height), fonts));
+    }
+
+    private Mode mode() {
+        return views.get(current).mode();
+    }
+
+    @Override
+    public void draw() {
+        mode().advance(1 / frameRate);
+        background(255);
+        views.get(current).draw(g);
+        header.draw(g, current, views.size(), mode(), notice);
+    }
+
+    @Override
+    public void mousePressed() {
+        notice = "";
+        mode().press(mouseX, mouseY);
+    }
+
+    @Override
+    public void mouseDragged() {
+        mode().drag(mouseX, mouseY);
+    }
+
+    @Override
+    public void mouseReleased() {
+        mode().release();
+    }
+
+    @Override
+    public void keyPressed() {
+        notice = "";
+        if (key == TAB) {
+            current = (current + 1) % views.size();
+        } else if (key == 'p') {
+            notice = snapshots.snap(this, views.get(current).snapshot());
+        } else if (key != CODED) {
+            mode().key(key, mouseX, mouseY);
+        }
+    }
+}

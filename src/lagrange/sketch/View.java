@@ -1,0 +1,18 @@
+package lagrange.sketch;
+
+import lagrange.Mode;
+import processing.core.PGraphics;
+import processing.data.JSONObject;
+
+/** Draws one mode's model and tells what made the picture; it reads the model, never changes it. */
+interface View {
+
+    /** The model this view draws, which the window's events go to. */
+    Mode mode();
+
+    /** Draws the mode below the header, onto any graphics of the window's size. */
+    void draw(PGraphics g);
+
+    /** The data that made the current picture, written beside each snapshot. */
+    JSONObject snapshot();
+}

@@ -1,0 +1,189 @@
+package lagrange.sketch;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
+
+import java.awt.image.BufferedImage;
+import java.io.File;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import java.util.stream.Stream;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Assumptions;
+import processing.data.JSONObject;
+
+/**
+ * The real sketch in its own JVM and window, driven by real X events from xdotool, in a folder of
+ * its own (a copy of data/ and an empty pictures/), so no user's picture is touched. The window
+ * bears a title made for this run, so the events reach no other window.
+ */
+final class RealWindow implements AutoCloseable {
+
+    private static final long TIMEOUT_MS = 30_000;
+
+    final Path folder;
+    final Path pictures;
+    private final String title;
+    private final Process sketch;
+    private final String window;
+
+    /** Skips the test without a display, except in CI, where the real window must run. */
+    static void requireDisplay() {
+        boolean ready = System.getenv("DISPLAY") != null && onPath("xdotool");
+        if (!ready && "true".equals(System.getenv("CI"))) {
+            fail("CI must run the real-window tests: DISPLAY and xdotool are needed (see .ci/run)");
+        }
+        Assumptions.assumeTrue(ready, "no DISPLAY or no xdotool: the real-window test is skipped");
+    }
+
+    RealWindow() throws IOException, InterruptedException {
+        requireDisplay();
+        folder = Files.createTempDirectory("lagrange-window-");
+        pictures = Files.createDirectories(folder.resolve("pictures"));
+        Path data = Files.createDirectories(folder.resolve("data"));
+        Files.copy(Path.of("data", Header.PICTURE_FILE), data.resolve(Header.PICTURE_FILE),
+                StandardCopyOption.REPLACE_EXISTING);
+        title = "window test " + ProcessHandle.current().pid() + "-" + System.nanoTime();
+        Files.writeString(data.resolve(Header.AUTHOR_FILE),
+                new JSONObject().setString("title", title).setString("name", "Window Test").toString(),
+                StandardCharsets.UTF_8);
+        String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        sketch = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), Sketch.class.getName())
+                .directory(folder.toFile())
+                .redirectErrorStream(true)
+                .redirectOutput(folder.resolve("sketch.log").toFile())
+                .start();
+        window = awaitWindow();
+        // the first frames are drawn just after the window shows
+        Thread.sleep(1500);
+    }
+
+    private String awaitWindow() throws IOException, InterruptedException {
+        long end = System.currentTimeMillis() + TIMEOUT_MS;
+        while (System.currentTimeMillis() < end) {
+            if (!sketch.isAlive()) {
+                fail("the sketch ended: " + Files.readString(folder.resolve("sketch.log")));
+            }
+            String found = run("xdotool", "search", "--onlyvisible", "--name", title).trim();
+            if (!found.isEmpty()) {
+                return found.lines().findFirst().orElseThrow();
+            }
+            Thread.sleep(200);
+        }
+        throw new AssertionError("no window titled '" + title + "' within " + TIMEOUT_MS + " ms");
+    }
+
+    /** A press and release at (x, y) in the window's pixels. */
+    void click(int x, int y) throws IOException, InterruptedException {
+        moveTo(x, y);
+        xdotool("mousedown", "1");
+        pause();
+        xdotool("mouseup", "1");
+        pause();
+    }
+
+    /** Press at (x0, y0), move in steps to (x1, y1), release. */
+    void drag(int x0, int y0, int x1, int y1) throws IOException, InterruptedException {
+        moveTo(x0, y0);
+        xdotool("mousedown", "1");
+        pause();
+        int steps = 10;
+        for (int k = 1; k <= steps; k++) {
+            moveTo(x0 + (x1 - x0) * k / steps, y0 + (y1 - y0) * k / steps);
+        }
+        xdotool("mouseup", "1");
+        pause();
+    }
+
+    /**
+     * Types a key (an X keysym such as "p", "shift+r", "Tab", "space"). X focus follows the
+     * pointer here, so the pointer goes into the window first, and the key goes to no window in
+     * particular: AWT ignores keys sent to a window directly.
+     */
+    void key(String keysym) throws IOException, InterruptedException {
+        moveTo(300, 300);
+        xdotool("key", keysym);
+        pause();
+    }
+
+    private void moveTo(int x, int y) throws IOException, InterruptedException {
+        xdotool("mousemove", "--window", window, Integer.toString(x), Integer.toString(y));
+        Thread.sleep(30);
+    }
+
+    private static void pause() throws InterruptedException {
+        Thread.sleep(150);
+    }
+
+    /** Waits for pictures/NAME to be written whole, and returns it. */
+    Path awaitPicture(String name) throws InterruptedException, IOException {
+        Path file = pictures.resolve(name);
+        long end = System.currentTimeMillis() + TIMEOUT_MS;
+        while (System.currentTimeMillis() < end) {
+            if (Files.isRegularFile(file) && Files.size(file) > 0) {
+                Thread.sleep(300);
+                return file;
+            }
+            Thread.sleep(100);
+        }
+        throw new AssertionError(name + " was not written; pictures/ holds " + listPictures()
+                + "; the sketch said: " + Files.readString(folder.resolve("sketch.log")));
+    }
+
+    List<String> listPictures() throws IOException {
+        try (Stream<Path> files = Files.list(pictures)) {
+            return files.map(p -> p.getFileName().toString()).sorted().toList();
+        }
+    }
+
+    static BufferedImage image(Path file) throws IOException {
+        BufferedImage image = ImageIO.read(file.toFile());
+        assertTrue(image != null, file + " is no image");
+        return image;
+    }
+
+    static JSONObject json(Path file) throws IOException {
+        return JSONObject.parse(Files.readString(file, StandardCharsets.UTF_8));
+    }
+
+    private void xdotool(String... args) throws IOException, InterruptedException {
+        List<String> command = new ArrayList<>(List.of("xdotool"));
+        command.addAll(List.of(args));
+        run(command.toArray(String[]::new));
+    }
+
+    private static String run(String... command) throws IOException, InterruptedException {
+        Process p = new ProcessBuilder(command).redirectErrorStream(true).start();
+        String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        if (!p.waitFor(10, TimeUnit.SECONDS)) {
+            p.destroyForcibly();
+        }
+        return out;
+    }
+
+    private static boolean onPath(String program) {
+        String path = System.getenv("PATH");
+        return path != null && Stream.of(path.split(File.pathSeparator))
+                .anyMatch(dir -> Files.isExecutable(Path.of(dir, program)));
+    }
+
+    @Override
+    public void close() throws IOException, InterruptedException {
+        sketch.destroy();
+        if (!sketch.waitFor(5, TimeUnit.SECONDS)) {
+            sketch.destroyForcibly().waitFor();
+        }
+        try (Stream<Path> files = Files.walk(folder)) {
+            for (Path p : files.sorted(Comparator.reverseOrder()).toList()) {
+                Files.delete(p);
+            }
+        }
+    }
+}
