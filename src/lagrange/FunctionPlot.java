@@ -32,6 +32,8 @@ public final class FunctionPlot implements Mode {
     private final double[] curve;
     private boolean stale = true;
     private String curveProblem = "";
+    /** How often the curve was computed: tests check that a frame without an edit costs nothing. */
+    int computations;
 
     /** A plot over a window of the given size in pixels, with the lecture's five constraints. */
     public FunctionPlot(int width, int height) {
@@ -139,14 +141,26 @@ public final class FunctionPlot implements Mode {
     public double[] curve() {
         if (stale) {
             stale = false;
-            try {
+            computations++;
+            curveProblem = sharedT();
+            if (curveProblem.isEmpty()) {
                 Neville.sample(method, Arrays.copyOf(ts, n), Arrays.copyOf(ys, n), columns, curve);
-                curveProblem = "";
-            } catch (IllegalArgumentException e) {
-                curveProblem = "no curve: " + e.getMessage() + "; drag one point aside";
             }
         }
         return curveProblem.isEmpty() ? curve : null;
+    }
+
+    /** Why the constraints in use have no polynomial (two share a t), or "". */
+    private String sharedT() {
+        for (int i = 0; i < n; i++) {
+            for (int k = 0; k < i; k++) {
+                if (ts[k] == ts[i]) {
+                    return "no curve: points " + k + " and " + i + " have the same t = " + format(ts[i])
+                            + "; drag one aside";
+                }
+            }
+        }
+        return "";
     }
 
     @Override

@@ -1,16 +1,14 @@
 package lagrange.sketch;
 
-import processing.core.PApplet;
+import java.awt.Font;
 import processing.core.PFont;
 
-/** The sketch's two text sizes, made once: Java's sans-serif face, smooth at any size. */
+/**
+ * The sketch's two text faces, made once from Java's logical sans-serif font, smooth at any size.
+ * Made from AWT fonts directly, not by createFont(), so that offscreen tests need no running sketch.
+ */
 final class Fonts {
 
-    final PFont text;
-    final PFont heading;
-
-    Fonts(PApplet applet) {
-        text = applet.createFont("SansSerif", 13, true);
-        heading = applet.createFont("SansSerif.bold", 16, true);
-    }
+    final PFont text = new PFont(new Font(Font.SANS_SERIF, Font.PLAIN, 13), true);
+    final PFont heading = new PFont(new Font(Font.SANS_SERIF, Font.BOLD, 16), true);
 }

@@ -48,12 +48,17 @@ final class FunctionPlotView implements View {
             g.endShape();
         }
         drawConstraints(g);
-        g.textFont(fonts.text);
-        g.textAlign(PConstants.LEFT, PConstants.BASELINE);
-        g.fill(colour(plot.method()));
+    }
+
+    @Override
+    public String status() {
         String selected = plot.selected() < 0 ? "none (press a point or 0-9)" : Integer.toString(plot.selected());
-        g.text("method: " + plot.method().label() + "   n = " + plot.n() + " points   selected: " + selected,
-                10, Header.STATUS_BASELINE);
+        return "method: " + plot.method().label() + "   n = " + plot.n() + " points   selected: " + selected;
+    }
+
+    @Override
+    public int statusColour() {
+        return colour(plot.method());
     }
 
     /**

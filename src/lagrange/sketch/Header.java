@@ -19,8 +19,7 @@ final class Header {
     static final String PICTURE_FILE = "pic.jpg";
     static final int PICTURE_WIDTH = 72;
     static final int PICTURE_HEIGHT = 90;
-    /** Where a view writes its own state line, below the header's three. */
-    static final int STATUS_BASELINE = 76;
+    private static final int STATUS_BASELINE = 76;
     static final int TOP_BAND = 84;
     private static final int BOTTOM_BAND = 46;
     private static final int MARGIN = 10;
@@ -61,14 +60,15 @@ final class Header {
     }
 
     /**
-     * Draws the header over a mode's drawing: mode {@code index} of {@code modes}, with the
-     * mode's help and message, and the sketch's own {@code notice} (such as a snap's result).
+     * Draws the header over a view's drawing: mode {@code index} of {@code modes}, with the
+     * view's status and the mode's help and message, and the sketch's own {@code notice} (such as a snap's result).
      */
-    void draw(PGraphics g, int index, int modes, Mode mode, String notice) {
+    void draw(PGraphics g, int index, int modes, View view, String notice) {
+        Mode mode = view.mode();
         int right = g.width - MARGIN;
         int pictureLeft = right - PICTURE_WIDTH;
         g.noStroke();
-        g.fill(255, 230);
+        g.fill(255, 210);
         g.rect(0, 0, g.width, TOP_BAND);
         g.rect(0, g.height - BOTTOM_BAND, g.width, BOTTOM_BAND);
 
@@ -79,6 +79,8 @@ final class Header {
         g.textFont(fonts.text);
         g.text(name, MARGIN, 40);
         g.text("mode " + (index + 1) + " of " + modes + ": " + mode.name() + "   (TAB: next mode)", MARGIN, 58);
+        g.fill(view.statusColour());
+        g.text(view.status(), MARGIN, STATUS_BASELINE);
 
         if (picture != null) {
             g.image(picture, pictureLeft, 6, PICTURE_WIDTH, PICTURE_HEIGHT);
@@ -96,7 +98,7 @@ final class Header {
         if (!message.isEmpty()) {
             // on a band of its own, so that a curve behind it never hides a word
             g.noStroke();
-            g.fill(255, 230);
+            g.fill(255, 210);
             g.rect(0, g.height - BOTTOM_BAND - 20, g.width, 20);
             g.fill(MESSAGE_COLOUR);
             g.text(message, MARGIN, g.height - BOTTOM_BAND - 6);

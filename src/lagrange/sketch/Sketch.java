@@ -31,7 +31,7 @@ public class Sketch extends PApplet {
 
     @Override
     public void setup() {
-        Fonts fonts = new Fonts(this);
+        Fonts fonts = new Fonts();
         header = new Header(this, fonts);
         surface.setTitle(header.title);
         snapshots = new Snapshots(sketchFile("pictures"));
@@ -47,7 +47,7 @@ public class Sketch extends PApplet {
         mode().advance(1 / frameRate);
         background(255);
         views.get(current).draw(g);
-        header.draw(g, current, views.size(), mode(), notice);
+        header.draw(g, current, views.size(), views.get(current), notice);
     }
 
     @Override

@@ -13,6 +13,14 @@ interface View {
     /** Draws the mode below the header, onto any graphics of the window's size. */
     void draw(PGraphics g);
 
+    /** One line of the mode's state (method, level, time...), written under the header. */
+    String status();
+
+    /** The colour of the status line, so that it can say which method draws. */
+    default int statusColour() {
+        return 0xFF000000;
+    }
+
     /** The data that made the current picture, written beside each snapshot. */
     JSONObject snapshot();
 }
