@@ -58,8 +58,8 @@ public final class FunctionPlot implements Mode {
 
     @Override
     public String help() {
-        return "click+drag: move the nearest point   0-9: select   r/i: recursive/iterative   "
-                + ",/.: fewer/more points   p: snap picture   TAB: next mode";
+        return "press + drag: move the nearest point   0-9: select a point   r / i: recursive / iterative\n"
+                + ", / .: fewer / more points   p: snap picture   TAB: next mode";
     }
 
     @Override

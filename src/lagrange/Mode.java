@@ -10,7 +10,7 @@ public interface Mode {
     /** The mode's name, shown in the window and written into snapshots. */
     String name();
 
-    /** One line that tells a user every key and mouse action of this mode. */
+    /** Every key and mouse action of this mode, in at most two lines split by a newline. */
     String help();
 
     /** The mouse button went down at (x, y). */

@@ -3,6 +3,7 @@ package lagrange.sketch;
 import java.util.List;
 import lagrange.FunctionPlot;
 import lagrange.Mode;
+import lagrange.SubdivisionCurve;
 import processing.core.PApplet;
 
 /**
@@ -35,7 +36,9 @@ public class Sketch extends PApplet {
         header = new Header(this, fonts);
         surface.setTitle(header.title);
         snapshots = new Snapshots(sketchFile("pictures"));
-        views = List.of(new FunctionPlotView(new FunctionPlot(width, height), fonts));
+        views = List.of(
+                new FunctionPlotView(new FunctionPlot(width, height), fonts),
+                new SubdivisionCurveView(new SubdivisionCurve(width, height), fonts));
     }
 
     private Mode mode() {

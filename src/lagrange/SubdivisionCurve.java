@@ -1,0 +1,173 @@
+package lagrange;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Part B of the lecture: points the user clicks, in order, and the smooth curve through them
+ * refined by {@link Subdivision}. The curve is refined again only after an edit, when it is next
+ * asked for.
+ */
+public final class SubdivisionCurve implements Mode {
+
+    public static final int DEFAULT_LEVELS = 3;
+    /** A press this close to a point's centre, the radius of its disk, grabs the point. */
+    public static final double GRAB_RADIUS = 10;
+    private static final char BACKSPACE = '\b';
+    private static final char DELETE = 127;
+
+    private final double width;
+    private final double height;
+    private final List<double[]> points = new ArrayList<>();
+    private int levels = DEFAULT_LEVELS;
+    private int grabbed = -1;
+    private double lastX;
+    private double lastY;
+    private String notice = "";
+
+    private double[][] refined = new double[0][];
+    private boolean stale;
+    /** How often the curve was refined: tests check that a frame without an edit costs nothing. */
+    int computations;
+
+    /** An empty curve in a window of the given size in pixels. */
+    public SubdivisionCurve(int width, int height) {
+        if (width < 1 || height < 1) {
+            throw new IllegalArgumentException("window " + width + "x" + height + " is empty");
+        }
+        this.width = width;
+        this.height = height;
+    }
+
+    @Override
+    public String name() {
+        return "curve by subdivision";
+    }
+
+    @Override
+    public String help() {
+        return "click: add a point   drag a point: move it   r / R: fewer / more rounds\n"
+                + "BACKSPACE: remove the last point   SPACE: clear   p: snap picture   TAB: next mode";
+    }
+
+    @Override
+    public void press(double x, double y) {
+        notice = "";
+        grabbed = pointAt(x, y);
+        if (grabbed < 0) {
+            points.add(new double[] {clamp(x, width - 1), clamp(y, height - 1)});
+            grabbed = points.size() - 1;
+            stale = true;
+        }
+        lastX = x;
+        lastY = y;
+    }
+
+    @Override
+    public void drag(double x, double y) {
+        if (grabbed >= 0) {
+            double[] p = points.get(grabbed);
+            // move by the mouse's step, so the point keeps where it was grabbed; never off the window
+            p[0] = clamp(p[0] + x - lastX, width - 1);
+            p[1] = clamp(p[1] + y - lastY, height - 1);
+            stale = true;
+        }
+        lastX = x;
+        lastY = y;
+    }
+
+    @Override
+    public void release() {
+        grabbed = -1;
+    }
+
+    @Override
+    public void key(char key, double mouseX, double mouseY) {
+        notice = "";
+        switch (key) {
+            case ' ' -> edit(points::clear);
+            case BACKSPACE, DELETE -> {
+                if (points.isEmpty()) {
+                    notice = "no point to remove";
+                } else {
+                    edit(() -> points.remove(points.size() - 1));
+                }
+            }
+            case 'r', 's' -> setLevels(levels - 1);
+            case 'R', 'S' -> setLevels(levels + 1);
+            default -> {
+            }
+        }
+    }
+
+    private void edit(Runnable change) {
+        change.run();
+        grabbed = -1;
+        stale = true;
+    }
+
+    private void setLevels(int wanted) {
+        if (wanted < 0 || wanted > Subdivision.MAX_LEVELS) {
+            notice = "rounds stay between 0 and " + Subdivision.MAX_LEVELS;
+            return;
+        }
+        levels = wanted;
+        stale = true;
+    }
+
+    /**
+     * The refined curve, {@code (m - 1) 2^levels + 1} points for m clicked points (consecutive
+     * equal clicks merged). The array is the model's own: read it, do not keep or change it.
+     */
+    public double[][] refined() {
+        if (stale) {
+            stale = false;
+            computations++;
+            refined = Subdivision.refine(points.toArray(double[][]::new), levels);
+        }
+        return refined;
+    }
+
+    @Override
+    public String message() {
+        if (!notice.isEmpty()) {
+            return notice;
+        }
+        return points.size() < 2 ? "click in the window to add points; the curve goes through them in order" : "";
+    }
+
+    /** The topmost point whose disk holds (x, y), or -1. */
+    private int pointAt(double x, double y) {
+        for (int i = points.size() - 1; i >= 0; i--) {
+            if (Math.hypot(points.get(i)[0] - x, points.get(i)[1] - y) <= GRAB_RADIUS) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    private static double clamp(double v, double max) {
+        return Math.max(0, Math.min(v, max));
+    }
+
+    public int size() {
+        return points.size();
+    }
+
+    public double x(int i) {
+        return points.get(i)[0];
+    }
+
+    public double y(int i) {
+        return points.get(i)[1];
+    }
+
+    public int levels() {
+        return levels;
+    }
+
+    /** The point being dragged, or -1. */
+    public int grabbed() {
+        return grabbed;
+    }
+}

@@ -1,0 +1,52 @@
+package lagrange.sketch;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import lagrange.Subdivision;
+import org.junit.jupiter.api.Test;
+import processing.data.JSONArray;
+import processing.data.JSONObject;
+
+class SubdivisionCurveWindowTest {
+
+    private static final int[][] CLICKS = {{100, 450}, {180, 200}, {300, 380}, {420, 180}, {520, 430}};
+
+    @Test
+    void fiveClicksAndTwoMoreRoundsSnapASmoothCurveThroughTheClicks() throws Exception {
+        try (RealWindow window = new RealWindow()) {
+            window.key("Tab");
+            for (int[] click : CLICKS) {
+                window.click(click[0], click[1]);
+            }
+            window.key("shift+r");
+            window.key("shift+r");
+            window.key("p");
+
+            JSONObject data = RealWindow.json(window.awaitPicture("P000.json"));
+            BufferedImage image = RealWindow.image(window.awaitPicture("P000.jpg"));
+            assertEquals("curve by subdivision", data.getString("mode"));
+            assertEquals(5, data.getInt("levels"));
+            JSONArray points = data.getJSONArray("points");
+            double[][] clicked = new double[points.size()][];
+            for (int i = 0; i < clicked.length; i++) {
+                JSONObject p = points.getJSONObject(i);
+                clicked[i] = new double[] {p.getDouble("x"), p.getDouble("y")};
+                assertEquals(CLICKS[i][0], clicked[i][0]);
+                assertEquals(CLICKS[i][1], clicked[i][1]);
+            }
+            // the refined curve is drawn where Subdivision puts it: check points between the clicks
+            double[][] refined = Subdivision.refine(clicked, 5);
+            int checked = 0;
+            for (int k = 16; k < refined.length; k += 32) {
+                int x = (int) Math.round(refined[k][0]);
+                int y = (int) Math.round(refined[k][1]);
+                assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), x, y, 2,
+                        SubdivisionCurveView.CURVE_COLOUR), "curve at refined point " + k);
+                checked++;
+            }
+            assertEquals(CLICKS.length - 1, checked);
+        }
+    }
+}
