@@ -40,8 +40,10 @@ public final class Subdivision {
      * Refines the polyline {@code points} by {@code levels} rounds of the scheme in the class
      * comment. Consecutive equal points (a double click) are first merged into one, so that no
      * edge has length 0; then m points become (m-1) * 2^levels + 1, with original point i
-     * unchanged at index i * 2^levels. No points give none, one point gives a copy of it. For
-     * coordinates below 1e200 in magnitude the output is always finite. Inputs are not modified.
+     * unchanged at index i * 2^levels. No points give none, one point gives a copy of it. Inputs
+     * are not modified. The output holds no NaN or infinity: merging, and leaving out a neighbour
+     * behind a negligibly short edge, keep the weights bounded, and lengths and parameters are
+     * scaled by powers of two, so coordinates near 1e100 or 1e-100 work as well as pixels.
      *
      * <p>Cost: O(m * 2^levels) time and space for points of a fixed dimension.
      *
@@ -87,7 +89,11 @@ public final class Subdivision {
             // The neighbours are points first..last of this round: e-1..e+2, clipped at the ends.
             int first = Math.max(0, e - 1);
             int last = Math.min(edges, e + 2);
-            double negligible = NEGLIGIBLE_EDGE * sum(edgeLengths, first, last);
+            double span = 0;
+            for (int k = first; k < last; k++) {
+                span += edgeLengths[k];
+            }
+            double negligible = NEGLIGIBLE_EDGE * span;
             int newIndex = e * step + step / 2;
             if (edgeLengths[e] <= negligible) {
                 curve[newIndex] = combine(MIDPOINT_WEIGHTS, curve, e, step);
@@ -126,14 +132,6 @@ public final class Subdivision {
         return point;
     }
 
-    private static double sum(double[] values, int from, int to) {
-        double total = 0;
-        for (int k = from; k < to; k++) {
-            total += values[k];
-        }
-        return total;
-    }
-
     /**
      * The Euclidean distance, computed on the differences scaled by a power of two (exactly) so
      * that their squares neither overflow for huge coordinates nor underflow for tiny ones.
@@ -153,6 +151,16 @@ public final class Subdivision {
             squares += scaled * scaled;
         }
         return Math.sqrt(squares) * unit;
+    }
+
+    /** Coordinates compared with ==, so that 0.0 and -0.0 are one place. */
+    private static boolean samePlace(double[] a, double[] b) {
+        for (int d = 0; d < a.length; d++) {
+            if (a[d] != b[d]) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** Checks the points and copies them, leaving out each point equal to the one before it. */
@@ -179,8 +187,7 @@ public final class Subdivision {
             for (int d = 0; d < point.length; d++) {
                 Validation.requireFinite(point[d], "point " + i + ", coordinate " + d);
             }
-            // The distance is 0 exactly when every coordinate is ==, so 0.0 and -0.0 merge too.
-            if (count == 0 || distance(kept[count - 1], point) > 0) {
+            if (count == 0 || !samePlace(kept[count - 1], point)) {
                 kept[count++] = point.clone();
             }
         }
