@@ -15,6 +15,11 @@ final class SubdivisionCurveView implements View {
     static final int POLYGON_COLOUR = 0xFFB8B8B8;
     static final float DISK_DIAMETER = 20;
     private static final float CURVE_WEIGHT = 3;
+    /**
+     * Pixels between drawn vertices: a chord of c pixels strays c^2 / 8R from a curve bending
+     * with radius R, under 0.2 pixel for R of 6 pixels or more.
+     */
+    private static final double MIN_STEP = 3;
 
     private final SubdivisionCurve curve;
     private final Fonts fonts;
@@ -40,13 +45,7 @@ final class SubdivisionCurveView implements View {
         }
         g.endShape();
 
-        g.stroke(CURVE_COLOUR);
-        g.strokeWeight(CURVE_WEIGHT);
-        g.beginShape();
-        for (double[] p : curve.refined()) {
-            g.vertex((float) p[0], (float) p[1]);
-        }
-        g.endShape();
+        drawCurve(g, curve.refined());
 
         g.textFont(fonts.text);
         g.textAlign(PConstants.CENTER, PConstants.CENTER);
@@ -60,6 +59,31 @@ final class SubdivisionCurveView implements View {
             g.fill(0);
             g.text(i, x, y - 1);
         }
+    }
+
+    /**
+     * The refined points, leaving out each within {@link #MIN_STEP} of the last one drawn, but
+     * never a clicked point (every 2^levels-th): Java2D's cost grows with the vertices stroked,
+     * and at high levels most steps are a fraction of a pixel.
+     */
+    private void drawCurve(PGraphics g, double[][] refined) {
+        int spacing = 1 << curve.levels();
+        g.noFill();
+        g.stroke(CURVE_COLOUR);
+        g.strokeWeight(CURVE_WEIGHT);
+        g.beginShape();
+        double lastX = Double.NaN;
+        double lastY = Double.NaN;
+        for (int k = 0; k < refined.length; k++) {
+            double x = refined[k][0];
+            double y = refined[k][1];
+            if (k % spacing == 0 || Math.hypot(x - lastX, y - lastY) >= MIN_STEP) {
+                g.vertex((float) x, (float) y);
+                lastX = x;
+                lastY = y;
+            }
+        }
+        g.endShape();
     }
 
     @Override
