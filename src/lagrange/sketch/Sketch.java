@@ -1,6 +1,7 @@
 package lagrange.sketch;
 
 import java.util.List;
+import lagrange.AnimationModel;
 import lagrange.FunctionPlot;
 import lagrange.Mode;
 import lagrange.SubdivisionCurve;
@@ -19,6 +20,7 @@ public class Sketch extends PApplet {
     private Header header;
     private Snapshots snapshots;
     private String notice = "";
+    private int lastMillis;
 
     public static void main(String[] args) {
         PApplet.main(Sketch.class, args);
@@ -38,7 +40,8 @@ public class Sketch extends PApplet {
         snapshots = new Snapshots(sketchFile("pictures"));
         views = List.of(
                 new FunctionPlotView(new FunctionPlot(width, height), fonts),
-                new SubdivisionCurveView(new SubdivisionCurve(width, height), fonts));
+                new SubdivisionCurveView(new SubdivisionCurve(width, height), fonts),
+                new AnimationView(new AnimationModel(width, height), fonts));
     }
 
     private Mode mode() {
@@ -47,7 +50,10 @@ public class Sketch extends PApplet {
 
     @Override
     public void draw() {
-        mode().advance(1 / frameRate);
+        // the clock of the animation is the real one, whatever the frame rate
+        int now = millis();
+        mode().advance((now - lastMillis) / 1000.0);
+        lastMillis = now;
         background(255);
         views.get(current).draw(g);
         header.draw(g, current, views.size(), views.get(current), notice);

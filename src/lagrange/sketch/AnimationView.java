@@ -1,0 +1,164 @@
+package lagrange.sketch;
+
+import java.util.List;
+import lagrange.AnimationModel;
+import lagrange.Keyframe;
+import lagrange.KeyframeBlend;
+import lagrange.Mode;
+import lagrange.PathSamples;
+import processing.core.PConstants;
+import processing.core.PGraphics;
+import processing.data.JSONArray;
+import processing.data.JSONObject;
+
+/**
+ * Draws the animation: the faint path, each keyframe as a pale disk in its own size, colour and
+ * orientation, the animated disk at the current time, and a timeline of the keyframes' times.
+ */
+final class AnimationView implements View {
+
+    static final int PATH_COLOUR = 0xFFC8C8D8;
+    static final int SELECTED_COLOUR = FunctionPlotView.SELECTED_COLOUR;
+    static final int NOW_COLOUR = 0xFFD02020;
+    /** How opaque a keyframe's disk is, so that the animated disk stands out over them. */
+    private static final int KEYFRAME_ALPHA = 90;
+    static final int TIMELINE_MARGIN = 40;
+    /** Above the message line and the help band. */
+    static final int TIMELINE_FROM_BOTTOM = 92;
+
+    private final AnimationModel animation;
+    private final Fonts fonts;
+
+    AnimationView(AnimationModel animation, Fonts fonts) {
+        this.animation = animation;
+        this.fonts = fonts;
+    }
+
+    @Override
+    public Mode mode() {
+        return animation;
+    }
+
+    @Override
+    public void draw(PGraphics g) {
+        drawPath(g, animation.path());
+        List<Keyframe> keyframes = animation.keyframes();
+        g.textFont(fonts.text);
+        g.textAlign(PConstants.CENTER, PConstants.CENTER);
+        for (int i = 0; i < keyframes.size(); i++) {
+            Keyframe k = keyframes.get(i);
+            if (i == animation.selected()) {
+                g.noFill();
+                g.stroke(SELECTED_COLOUR);
+                g.strokeWeight(3);
+                g.ellipse((float) k.x(), (float) k.y(), 2 * (float) k.radius() + 10, 2 * (float) k.radius() + 10);
+            }
+            disk(g, k, KEYFRAME_ALPHA, 1);
+            g.fill(0);
+            g.text(i, (float) k.x(), (float) k.y() - 1);
+        }
+        animation.pose().ifPresent(pose -> disk(g, pose, 255, 2.5f));
+        drawTimeline(g, keyframes);
+    }
+
+    private static void drawPath(PGraphics g, PathSamples path) {
+        g.noFill();
+        g.stroke(PATH_COLOUR);
+        g.strokeWeight(2);
+        g.beginShape();
+        for (int i = 0; i < path.size(); i++) {
+            g.vertex((float) path.x(i), (float) path.y(i));
+        }
+        g.endShape();
+    }
+
+    /** A disk of the keyframe's radius and colour, with a mark from its centre along its angle. */
+    private static void disk(PGraphics g, Keyframe k, int alpha, float weight) {
+        float x = (float) k.x();
+        float y = (float) k.y();
+        float r = (float) k.radius();
+        g.stroke(0);
+        g.strokeWeight(weight);
+        g.fill((float) k.red(), (float) k.green(), (float) k.blue(), alpha);
+        g.ellipse(x, y, 2 * r, 2 * r);
+        g.line(x, y, x + r * (float) Math.cos(k.angle()), y + r * (float) Math.sin(k.angle()));
+    }
+
+    private void drawTimeline(PGraphics g, List<Keyframe> keyframes) {
+        if (keyframes.isEmpty()) {
+            return;
+        }
+        float y = g.height - TIMELINE_FROM_BOTTOM;
+        g.stroke(0);
+        g.strokeWeight(1);
+        g.line(TIMELINE_MARGIN, y, g.width - TIMELINE_MARGIN, y);
+        g.textFont(fonts.text);
+        g.fill(0);
+        g.textAlign(PConstants.RIGHT, PConstants.CENTER);
+        g.text(String.format(java.util.Locale.ROOT, "%.1f s", animation.firstTime()), TIMELINE_MARGIN - 6, y);
+        g.textAlign(PConstants.LEFT, PConstants.CENTER);
+        g.text(String.format(java.util.Locale.ROOT, "%.1f s", animation.lastTime()), g.width - TIMELINE_MARGIN + 6, y);
+        g.textAlign(PConstants.CENTER, PConstants.TOP);
+        for (int i = 0; i < keyframes.size(); i++) {
+            float x = timelineX(g, keyframes.get(i).time());
+            g.stroke(i == animation.selected() ? SELECTED_COLOUR : 0);
+            g.strokeWeight(i == animation.selected() ? 3 : 1.5f);
+            g.line(x, y - 6, x, y + 6);
+            g.fill(0);
+            g.text(i, x, y + 8);
+        }
+        float now = timelineX(g, animation.time());
+        g.stroke(NOW_COLOUR);
+        g.strokeWeight(3);
+        g.line(now, y - 12, now, y + 4);
+        g.fill(NOW_COLOUR);
+        g.textAlign(PConstants.CENTER, PConstants.BOTTOM);
+        g.text(seconds(animation.time()), now, y - 13);
+    }
+
+    private float timelineX(PGraphics g, double t) {
+        return timelineX(g.width, t, animation.firstTime(), animation.lastTime());
+    }
+
+    /** Where time t stands on the timeline, which spans the first keyframe's time to the last's. */
+    static float timelineX(int width, double t, double first, double last) {
+        double span = last - first;
+        double fraction = span > 0 ? (t - first) / span : 0.5;
+        return (float) (TIMELINE_MARGIN + fraction * (width - 2 * TIMELINE_MARGIN));
+    }
+
+    private static String seconds(double t) {
+        return String.format(java.util.Locale.ROOT, "%.2f s", t);
+    }
+
+    @Override
+    public String status() {
+        int count = animation.keyframes().size();
+        String scheme = animation.scheme() == KeyframeBlend.Scheme.GLOBAL
+                ? "global polynomial through all " + count + " keyframes"
+                : "local cubic through the 4 keyframes around t";
+        return scheme + "   t = " + seconds(animation.time()) + "   " + (animation.isPlaying() ? "playing" : "paused");
+    }
+
+    @Override
+    public JSONObject snapshot() {
+        JSONArray keyframes = new JSONArray();
+        for (Keyframe k : animation.keyframes()) {
+            keyframes.append(new JSONObject()
+                    .setDouble("time", k.time())
+                    .setDouble("x", k.x())
+                    .setDouble("y", k.y())
+                    .setDouble("radius", k.radius())
+                    .setDouble("red", k.red())
+                    .setDouble("green", k.green())
+                    .setDouble("blue", k.blue())
+                    .setDouble("angle", k.angle()));
+        }
+        return new JSONObject()
+                .setString("mode", animation.name())
+                .setString("scheme", animation.scheme().label())
+                .setDouble("time", animation.time())
+                .setBoolean("playing", animation.isPlaying())
+                .setJSONArray("keyframes", keyframes);
+    }
+}

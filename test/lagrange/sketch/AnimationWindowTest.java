@@ -1,0 +1,62 @@
+package lagrange.sketch;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import lagrange.Neville;
+import org.junit.jupiter.api.Test;
+import processing.data.JSONArray;
+import processing.data.JSONObject;
+
+class AnimationWindowTest {
+
+    private static final int[][] CLICKS = {{100, 420}, {220, 200}, {360, 380}, {500, 220}};
+
+    @Test
+    void keyframesPlayedForAMomentAndPausedSnapTheBlendedDisk() throws Exception {
+        try (RealWindow window = new RealWindow()) {
+            window.key("Tab");
+            window.key("Tab");
+            for (int[] click : CLICKS) {
+                window.click(click[0], click[1]);
+            }
+            window.key("0");
+            window.key("space");
+            Thread.sleep(1200);
+            window.key("space");
+            window.key("p");
+
+            JSONObject data = RealWindow.json(window.awaitPicture("P000.json"));
+            BufferedImage image = RealWindow.image(window.awaitPicture("P000.jpg"));
+            assertEquals("animation", data.getString("mode"));
+            assertFalse(data.getBoolean("playing"));
+            double t = data.getDouble("time");
+            assertTrue(t > 0.5 && t < 3, "it played for a moment from 0 s: t = " + t);
+            JSONArray keyframes = data.getJSONArray("keyframes");
+            assertEquals(CLICKS.length, keyframes.size());
+            double[] times = new double[keyframes.size()];
+            double[] xs = new double[times.length];
+            double[] ys = new double[times.length];
+            for (int i = 0; i < times.length; i++) {
+                JSONObject k = keyframes.getJSONObject(i);
+                times[i] = k.getDouble("time");
+                xs[i] = k.getDouble("x");
+                ys[i] = k.getDouble("y");
+                assertEquals(i, times[i], 1e-12, "keyframes one second apart");
+                assertEquals(CLICKS[i][0], xs[i]);
+                assertEquals(CLICKS[i][1], ys[i]);
+            }
+            // the time marker stands on the timeline at t, and the animated disk (black rim, 2.5 px)
+            // surrounds the blended position
+            int x = (int) Math.round(Neville.iterative(times, xs, t));
+            int y = (int) Math.round(Neville.iterative(times, ys, t));
+            int now = Math.round(AnimationView.timelineX(image.getWidth(), t, 0, 3));
+            assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), now,
+                    image.getHeight() - AnimationView.TIMELINE_FROM_BOTTOM - 8, 2, AnimationView.NOW_COLOUR));
+            assertFalse(Pixels.close(image.getRGB(x + 5, y + 5), 0xFFFFFFFF, 20),
+                    "the animated disk covers its blended position");
+        }
+    }
+}
