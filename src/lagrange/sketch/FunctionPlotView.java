@@ -3,7 +3,6 @@ package lagrange.sketch;
 import lagrange.FunctionPlot;
 import lagrange.Mode;
 import lagrange.Neville.Method;
-import processing.core.PConstants;
 import processing.core.PGraphics;
 import processing.data.JSONArray;
 import processing.data.JSONObject;
@@ -14,7 +13,6 @@ final class FunctionPlotView implements View {
     static final int RECURSIVE_COLOUR = 0xFFE00000;
     static final int ITERATIVE_COLOUR = 0xFF00A000;
     static final int SELECTED_COLOUR = 0xFF1060FF;
-    static final float DISK_DIAMETER = 20;
     private static final float CURVE_WEIGHT = 2.5f;
 
     private final FunctionPlot plot;
@@ -72,22 +70,15 @@ final class FunctionPlotView implements View {
 
     private void drawConstraints(PGraphics g) {
         g.textFont(fonts.text);
-        g.textAlign(PConstants.CENTER, PConstants.CENTER);
         for (int i = 0; i < plot.n(); i++) {
-            float t = (float) plot.t(i);
-            float y = (float) plot.y(i);
             if (i == plot.selected()) {
                 g.noFill();
                 g.stroke(SELECTED_COLOUR);
                 g.strokeWeight(3);
-                g.ellipse(t, y, DISK_DIAMETER + 10, DISK_DIAMETER + 10);
+                float ring = NumberedDisk.DIAMETER + 10;
+                g.ellipse((float) plot.t(i), (float) plot.y(i), ring, ring);
             }
-            g.stroke(0);
-            g.strokeWeight(1.5f);
-            g.fill(255);
-            g.ellipse(t, y, DISK_DIAMETER, DISK_DIAMETER);
-            g.fill(0);
-            g.text(i, t, y - 1);
+            NumberedDisk.draw(g, plot.t(i), plot.y(i), i);
         }
     }
 

@@ -3,7 +3,6 @@ package lagrange.sketch;
 import lagrange.Mode;
 import lagrange.Subdivision;
 import lagrange.SubdivisionCurve;
-import processing.core.PConstants;
 import processing.core.PGraphics;
 import processing.data.JSONArray;
 import processing.data.JSONObject;
@@ -13,7 +12,6 @@ final class SubdivisionCurveView implements View {
 
     static final int CURVE_COLOUR = 0xFF1040C0;
     static final int POLYGON_COLOUR = 0xFFB8B8B8;
-    static final float DISK_DIAMETER = 20;
     private static final float CURVE_WEIGHT = 3;
     /**
      * Pixels between drawn vertices: a chord of c pixels strays c^2 / 8R from a curve bending
@@ -48,16 +46,8 @@ final class SubdivisionCurveView implements View {
         drawCurve(g, curve.refined());
 
         g.textFont(fonts.text);
-        g.textAlign(PConstants.CENTER, PConstants.CENTER);
-        g.strokeWeight(1.5f);
         for (int i = 0; i < curve.size(); i++) {
-            float x = (float) curve.x(i);
-            float y = (float) curve.y(i);
-            g.stroke(0);
-            g.fill(255);
-            g.ellipse(x, y, DISK_DIAMETER, DISK_DIAMETER);
-            g.fill(0);
-            g.text(i, x, y - 1);
+            NumberedDisk.draw(g, curve.x(i), curve.y(i), i);
         }
     }
 

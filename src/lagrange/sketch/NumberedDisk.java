@@ -1,0 +1,24 @@
+package lagrange.sketch;
+
+import processing.core.PConstants;
+import processing.core.PGraphics;
+
+/** A point the user placed, as both point modes show it: a white disk of diameter 20, numbered. */
+final class NumberedDisk {
+
+    static final float DIAMETER = 20;
+
+    private NumberedDisk() {
+    }
+
+    /** Draws it; the font must be set. */
+    static void draw(PGraphics g, double x, double y, int number) {
+        g.stroke(0);
+        g.strokeWeight(1.5f);
+        g.fill(255);
+        g.ellipse((float) x, (float) y, DIAMETER, DIAMETER);
+        g.fill(0);
+        g.textAlign(PConstants.CENTER, PConstants.CENTER);
+        g.text(number, (float) x, (float) y - 1);
+    }
+}
