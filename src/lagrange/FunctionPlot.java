@@ -163,10 +163,11 @@ public final class FunctionPlot implements Mode {
         return "";
     }
 
+    /** A refused edit, and why there is no curve: both, when both apply. */
     @Override
     public String message() {
         curve();
-        return notice.isEmpty() ? curveProblem : notice;
+        return notice.isEmpty() || curveProblem.isEmpty() ? notice + curveProblem : notice + "; " + curveProblem;
     }
 
     /** The constraint nearest (x, y) among those in use. */

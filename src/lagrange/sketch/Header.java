@@ -23,6 +23,7 @@ final class Header {
     static final int TOP_BAND = 84;
     private static final int BOTTOM_BAND = 46;
     private static final int MARGIN = 10;
+    private static final int MESSAGE_LINE = 16;
     private static final int MESSAGE_COLOUR = 0xFFB00020;
 
     final String title;
@@ -96,12 +97,14 @@ final class Header {
         g.textAlign(PConstants.LEFT, PConstants.BASELINE);
         String message = String.join("   ", nonEmpty(mode.message(), notice));
         if (!message.isEmpty()) {
-            // on a band of its own, so that a curve behind it never hides a word
+            // on a band of its own, so that a curve behind it never hides a word; two lines if long
+            int lines = g.textWidth(message) > g.width - 2 * MARGIN ? 2 : 1;
+            int top = g.height - BOTTOM_BAND - MESSAGE_LINE * lines - 4;
             g.noStroke();
             g.fill(255, 210);
-            g.rect(0, g.height - BOTTOM_BAND - 20, g.width, 20);
+            g.rect(0, top, g.width, g.height - BOTTOM_BAND - top);
             g.fill(MESSAGE_COLOUR);
-            g.text(message, MARGIN, g.height - BOTTOM_BAND - 6);
+            g.text(message, MARGIN, top + 2, g.width - 2 * MARGIN, MESSAGE_LINE * lines + 4);
         }
         g.fill(0);
         g.text(mode.help(), MARGIN, g.height - BOTTOM_BAND + 4, g.width - 2 * MARGIN, BOTTOM_BAND - 4);
