@@ -24,6 +24,7 @@ public final class FunctionPlot implements Mode {
     private int n;
     private int selected = -1;
     private Method method = Method.RECURSIVE;
+    private boolean dragging;
     private double lastX;
     private double lastY;
     private String notice = "";
@@ -66,13 +67,14 @@ public final class FunctionPlot implements Mode {
     public void press(double x, double y) {
         notice = "";
         selected = nearest(x, y);
+        dragging = true;
         lastX = x;
         lastY = y;
     }
 
     @Override
     public void drag(double x, double y) {
-        if (selected >= 0) {
+        if (dragging && selected >= 0) {
             // move by the mouse's step, so the point keeps where it was grabbed; never off the window
             ts[selected] = clamp(ts[selected] + x - lastX, width - 1);
             ys[selected] = clamp(ys[selected] + y - lastY, height - 1);
@@ -80,6 +82,11 @@ public final class FunctionPlot implements Mode {
         }
         lastX = x;
         lastY = y;
+    }
+
+    @Override
+    public void release() {
+        dragging = false;
     }
 
     @Override

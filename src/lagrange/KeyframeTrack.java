@@ -139,10 +139,10 @@ public final class KeyframeTrack {
     }
 
     private double clampX(double x) {
-        return Math.min(width, Math.max(0, x));
+        return Math.min(width - 1, Math.max(0, x));
     }
 
     private double clampY(double y) {
-        return Math.min(height, Math.max(0, y));
+        return Math.min(height - 1, Math.max(0, y));
     }
 }

@@ -88,11 +88,14 @@ public final class Neville {
      * plotting allocates nothing per sample. Cost: O(n^2) per sample iteratively, O(2^n)
      * recursively.
      *
-     * @throws IllegalArgumentException for bad nodes or values, a non-finite parameter in
-     *     {@code at}, or {@code out} shorter than {@code at}
+     * @throws IllegalArgumentException for bad nodes or values, a null or non-finite parameter
+     *     in {@code at}, or {@code out} null or shorter than {@code at}
      */
     public static void sample(Method method, double[] ts, double[] ps, double[] at, double[] out) {
         Validation.requireNodes(ts, ps);
+        if (at == null || out == null) {
+            throw new IllegalArgumentException((at == null ? "at" : "out") + " is null");
+        }
         for (int k = 0; k < at.length; k++) {
             Validation.requireFinite(at[k], "at[" + k + "]");
         }

@@ -165,9 +165,4 @@ public final class SubdivisionCurve implements Mode {
     public int levels() {
         return levels;
     }
-
-    /** The point being dragged, or -1. */
-    public int grabbed() {
-        return grabbed;
-    }
 }

@@ -60,9 +60,18 @@ class FunctionPlotTest {
         plot.release();
         assertEquals(430, plot.t(3));
         assertEquals(370, plot.y(3));
-        assertEquals(370, plot.curve()[430], 1e-9);
+        assertEquals(370, plot.curve()[430], 0);
         // the other constraints stay
         assertEquals(200, plot.t(2));
+    }
+
+    @Test
+    void aDragAfterTheReleaseMovesNothing() {
+        plot.press(200, 200);
+        plot.release();
+        plot.drag(300, 300);
+        assertEquals(200, plot.t(2));
+        assertEquals(200, plot.y(2));
     }
 
     @Test
@@ -106,7 +115,7 @@ class FunctionPlotTest {
         assertEquals(5, plot.selected());
         assertEquals(300, plot.t(5));
         assertEquals(123, plot.y(5));
-        assertEquals(123, plot.curve()[300], 1e-9);
+        assertEquals(123, plot.curve()[300], 0);
     }
 
     @Test

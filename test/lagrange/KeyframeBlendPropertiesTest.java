@@ -72,7 +72,8 @@ class KeyframeBlendPropertiesTest {
             double[] values = keyframes.subList(span.first(), span.last() + 1).stream()
                     .mapToDouble(attribute::of).toArray();
             double expected = Neville.iterative(ts, values, t);
-            assertEquals(expected, attribute.of(pose), 1e-12 * Math.max(1, Math.abs(expected)), attribute.name());
+            // the same evaluation on the same numbers: equal to the last bit
+            assertEquals(expected, attribute.of(pose), 0, attribute.name());
         }
     }
 

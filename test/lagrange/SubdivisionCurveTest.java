@@ -89,13 +89,28 @@ class SubdivisionCurveTest {
     }
 
     @Test
-    void aDoubleClickOnOneSpotGivesNoNaN() {
+    void aDoubleClickOnOneSpotAddsOnePoint() {
         click(100, 100);
         click(250, 300);
-        curve.press(400, 100);
-        curve.press(400, 100);
+        click(400, 100);
+        click(400, 100);
         click(500, 300);
-        for (double[] p : curve.refined()) {
+        assertEquals(4, curve.size(), "the second click grabs the point the first one added");
+    }
+
+    @Test
+    void aPointDraggedExactlyOntoItsNeighbourIsMergedAndTheCurveStaysFinite() {
+        click(100, 100);
+        click(250, 300);
+        click(400, 100);
+        click(500, 300);
+        curve.press(400, 100);
+        curve.drag(250, 300);
+        curve.release();
+        assertEquals(4, curve.size());
+        double[][] refined = curve.refined();
+        assertEquals((3 - 1) * 8 + 1, refined.length, "three distinct points remain");
+        for (double[] p : refined) {
             assertTrue(Double.isFinite(p[0]) && Double.isFinite(p[1]));
         }
     }

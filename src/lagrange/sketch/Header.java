@@ -29,27 +29,27 @@ final class Header {
     final String title;
     final String name;
     private final PImage picture;
-    private final String pictureProblem;
+    /** Why there is no picture, shown in its place; "" when there is one. */
+    final String pictureProblem;
     private final Fonts fonts;
 
-    /** Reads data/author.json and data/pic.jpg from the sketch's folder; each may be missing. */
-    Header(PApplet applet, Fonts fonts) {
+    /** Reads author.json and pic.jpg from {@code data}, with the applet's loaders; each may be missing. */
+    Header(File data, PApplet applet, Fonts fonts) {
         this.fonts = fonts;
-        JSONObject author = readAuthor(applet);
+        JSONObject author = readAuthor(new File(data, AUTHOR_FILE), applet);
         title = author.getString("title", "Lagrange interpolation with Neville's algorithm");
         name = author.getString("name", "put your name in data/" + AUTHOR_FILE);
-        File pictureFile = applet.dataFile(PICTURE_FILE);
-        PImage image = pictureFile.isFile() ? applet.loadImage(pictureFile.getPath()) : null;
+        File pictureFile = new File(data, PICTURE_FILE);
+        PImage image = pictureFile.isFile() ? applet.loadImage(pictureFile.getAbsolutePath()) : null;
         picture = image != null && image.width > 0 ? image : null;
         pictureProblem = picture != null ? ""
                 : pictureFile.isFile() ? "data/pic.jpg\nis unreadable" : "no picture:\nput one in\ndata/pic.jpg";
     }
 
-    private static JSONObject readAuthor(PApplet applet) {
-        File file = applet.dataFile(AUTHOR_FILE);
+    private static JSONObject readAuthor(File file, PApplet applet) {
         if (file.isFile()) {
             try {
-                JSONObject json = applet.loadJSONObject(file.getPath());
+                JSONObject json = applet.loadJSONObject(file);
                 if (json != null) {
                     return json;
                 }

@@ -35,7 +35,7 @@ public class Sketch extends PApplet {
     @Override
     public void setup() {
         Fonts fonts = new Fonts();
-        header = new Header(this, fonts);
+        header = new Header(sketchFile("data"), this, fonts);
         surface.setTitle(header.title);
         snapshots = new Snapshots(sketchFile("pictures"));
         views = List.of(
@@ -79,9 +79,10 @@ public class Sketch extends PApplet {
     public void keyPressed() {
         notice = "";
         if (key == TAB) {
+            mode().release(); // a drag goes on in no mode but the one it began in
             current = (current + 1) % views.size();
         } else if (key == 'p') {
-            notice = snapshots.snap(this, views.get(current).snapshot());
+            notice = snapshots.snap(g, views.get(current).snapshot());
         } else if (key != CODED) {
             mode().key(key, mouseX, mouseY);
         }

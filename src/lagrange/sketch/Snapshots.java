@@ -2,7 +2,7 @@ package lagrange.sketch;
 
 import java.io.File;
 import lagrange.PictureNumbering;
-import processing.core.PApplet;
+import processing.core.PGraphics;
 import processing.data.JSONObject;
 
 /**
@@ -17,22 +17,36 @@ final class Snapshots {
         this.folder = folder;
     }
 
-    /** Saves the applet's last frame and {@code data}; returns what to tell the user. */
-    String snap(PApplet applet, JSONObject data) {
+    /** Saves the last frame drawn into {@code frame}, and {@code data}; returns what to tell the user. */
+    String snap(PGraphics frame, JSONObject data) {
         if (!folder.isDirectory() && !folder.mkdirs() || !folder.canWrite()) {
             return "cannot snap: " + folder + " cannot be written";
         }
         String[] names = folder.list();
-        String base = PictureNumbering.baseName(PictureNumbering.next(names == null ? new String[0] : names));
-        File picture = new File(folder, base + ".jpg");
-        File json = new File(folder, base + ".json");
-        applet.save(picture.getAbsolutePath());
-        if (!picture.isFile()) {
+        if (names == null) {
+            return "cannot snap: " + folder + " cannot be read, so its numbering is unknown";
+        }
+        int number = PictureNumbering.next(names);
+        // a file made since the folder was listed (another window snapping) is passed, not replaced
+        while (picture(number).exists() || json(number).exists()) {
+            number++;
+        }
+        File picture = picture(number);
+        File json = json(number);
+        if (!frame.save(picture.getAbsolutePath()) || !picture.isFile()) {
             return "cannot snap: " + picture + " was not written";
         }
-        if (!applet.saveJSONObject(data, json.getAbsolutePath())) {
+        if (!data.save(json, null)) {
             return "snapped " + picture.getName() + ", but " + json.getName() + " was not written";
         }
         return "snapped pictures/" + picture.getName() + " and " + json.getName();
+    }
+
+    private File picture(int number) {
+        return new File(folder, PictureNumbering.baseName(number) + ".jpg");
+    }
+
+    private File json(int number) {
+        return new File(folder, PictureNumbering.baseName(number) + ".json");
     }
 }

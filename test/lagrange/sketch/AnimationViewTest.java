@@ -50,6 +50,11 @@ class AnimationViewTest {
         assertTrue(Pixels.close(Offscreen.pixel(g, px, py), colour, 12),
                 "the animated disk's colour at its blended place: " + Integer.toHexString(Offscreen.pixel(g, px, py))
                         + " expected " + Integer.toHexString(colour));
+        // the orientation mark: a dark line from the centre along the blended angle
+        int mx = (int) Math.round(x + 8 * Math.cos(angle));
+        int my = (int) Math.round(y + 8 * Math.sin(angle));
+        assertTrue(Offscreen.near(g, mx, my, 1, 0xFF000000), "the orientation mark");
+        assertTrue(!Offscreen.near(g, px, py, 1, 0xFF000000), "no mark across from it");
     }
 
     private static int channel(double value) {

@@ -39,24 +39,35 @@ class AnimationWindowTest {
             double[] times = new double[keyframes.size()];
             double[] xs = new double[times.length];
             double[] ys = new double[times.length];
+            double[][] channels = new double[3][times.length];
+            double[] angles = new double[times.length];
             for (int i = 0; i < times.length; i++) {
                 JSONObject k = keyframes.getJSONObject(i);
                 times[i] = k.getDouble("time");
                 xs[i] = k.getDouble("x");
                 ys[i] = k.getDouble("y");
+                channels[0][i] = k.getDouble("red");
+                channels[1][i] = k.getDouble("green");
+                channels[2][i] = k.getDouble("blue");
+                angles[i] = k.getDouble("angle");
                 assertEquals(i, times[i], 1e-12, "keyframes one second apart");
                 assertEquals(CLICKS[i][0], xs[i]);
                 assertEquals(CLICKS[i][1], ys[i]);
             }
-            // the time marker stands on the timeline at t, and the animated disk (black rim, 2.5 px)
-            // surrounds the blended position
-            int x = (int) Math.round(Neville.iterative(times, xs, t));
-            int y = (int) Math.round(Neville.iterative(times, ys, t));
+            // the time marker stands on the timeline at t, and the animated disk in its blended
+            // colour stands at the blended position (looked at across from its orientation mark)
+            double angle = Neville.iterative(times, angles, t);
+            int x = (int) Math.round(Neville.iterative(times, xs, t) - 8 * Math.cos(angle));
+            int y = (int) Math.round(Neville.iterative(times, ys, t) - 8 * Math.sin(angle));
+            int colour = 0xFF000000;
+            for (double[] channel : channels) {
+                colour = colour << 8 | (int) Math.round(Math.max(0, Math.min(255, Neville.iterative(times, channel, t))));
+            }
             int now = Math.round(AnimationView.timelineX(image.getWidth(), t, 0, 3));
             assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), now,
                     image.getHeight() - AnimationView.TIMELINE_FROM_BOTTOM - 8, 2, AnimationView.NOW_COLOUR));
-            assertFalse(Pixels.close(image.getRGB(x + 5, y + 5), 0xFFFFFFFF, 20),
-                    "the animated disk covers its blended position");
+            assertTrue(Pixels.close(image.getRGB(x, y), colour, 30), "the animated disk's blended colour: "
+                    + Integer.toHexString(image.getRGB(x, y)) + ", expected " + Integer.toHexString(colour));
         }
     }
 }

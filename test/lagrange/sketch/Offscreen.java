@@ -7,10 +7,27 @@ import processing.core.PGraphics;
 /** Draws a view into an offscreen Java2D canvas of the window's size: no display is needed. */
 final class Offscreen {
 
-    static final PApplet APPLET = new PApplet();
+    /** An applet that never runs, for its loaders and as the parent of offscreen graphics. */
+    static final PApplet APPLET = notRunningApplet();
     static final Fonts FONTS = new Fonts();
 
     private Offscreen() {
+    }
+
+    /**
+     * Processing sets the sketch path only when a sketch starts, and its loaders refuse to work
+     * before; the path is set here the way the start sets it, to the working directory.
+     */
+    private static PApplet notRunningApplet() {
+        PApplet applet = new PApplet();
+        try {
+            java.lang.reflect.Field sketchPath = PApplet.class.getDeclaredField("sketchPath");
+            sketchPath.setAccessible(true);
+            sketchPath.set(applet, System.getProperty("user.dir"));
+        } catch (ReflectiveOperationException e) {
+            throw new IllegalStateException("Processing's PApplet has no sketchPath field to set", e);
+        }
+        return applet;
     }
 
     /** The view drawn on white, as the window draws it before the header; pixels loaded. */

@@ -1,0 +1,85 @@
+package lagrange.sketch;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import lagrange.FunctionPlot;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import processing.awt.PGraphicsJava2D;
+import processing.core.PGraphics;
+
+class HeaderTest {
+
+    @TempDir
+    Path data;
+
+    private Header header() {
+        return new Header(data.toFile(), Offscreen.APPLET, Offscreen.FONTS);
+    }
+
+    /** The header over an empty Part A, as the window draws it. */
+    private static PGraphics draw(Header header) {
+        PGraphicsJava2D g = new PGraphicsJava2D();
+        g.setParent(Offscreen.APPLET);
+        g.setPrimary(false);
+        g.setSize(Sketch.SIZE, Sketch.SIZE);
+        g.beginDraw();
+        g.background(255);
+        header.draw(g, 0, 3, new FunctionPlotView(new FunctionPlot(Sketch.SIZE, Sketch.SIZE), Offscreen.FONTS), "");
+        g.endDraw();
+        g.loadPixels();
+        return g;
+    }
+
+    @Test
+    void titleNameAndPictureComeFromTheDataFolder() throws Exception {
+        Files.writeString(data.resolve(Header.AUTHOR_FILE), "{\"title\": \"My project\", \"name\": \"Ada Lovelace\"}");
+        Files.copy(Path.of("data", Header.PICTURE_FILE), data.resolve(Header.PICTURE_FILE));
+        Header header = header();
+        assertEquals("My project", header.title);
+        assertEquals("Ada Lovelace", header.name);
+        assertEquals("", header.pictureProblem);
+        PGraphics g = draw(header);
+        // the shipped picture's pale blue-grey background, at the top right
+        int left = g.width - 10 - Header.PICTURE_WIDTH;
+        assertTrue(Pixels.close(Offscreen.pixel(g, left + 4, 10), 0xFFDFE6EE, 12));
+    }
+
+    @Test
+    void withoutAnyFileTheSketchSaysWhereTheyGo() {
+        Header header = header();
+        assertTrue(header.name.contains("data/author.json"), header.name);
+        assertTrue(header.pictureProblem.contains("data/pic.jpg"), header.pictureProblem);
+        draw(header);
+    }
+
+    @Test
+    void anUnreadablePictureOrAuthorFileIsReportedNotThrown() throws Exception {
+        Files.writeString(data.resolve(Header.PICTURE_FILE), "this is no JPEG");
+        Files.writeString(data.resolve(Header.AUTHOR_FILE), "{ not json");
+        Header header = header();
+        assertTrue(header.pictureProblem.contains("unreadable"), header.pictureProblem);
+        assertTrue(header.name.contains("data/author.json"));
+        PGraphics g = draw(header);
+        // the grey box that stands for the picture
+        int left = g.width - 10 - Header.PICTURE_WIDTH;
+        assertTrue(Pixels.close(Offscreen.pixel(g, left + 4, 10), 0xFFF0F0F0, 4));
+    }
+
+    @Test
+    void theHeaderTextIsDarkOnItsLightBand() {
+        PGraphics g = draw(header());
+        // some pixel of the title's letters is dark: the text is drawn, over a light band
+        boolean dark = false;
+        for (int x = 10; x < 200 && !dark; x++) {
+            for (int y = 8; y < 24 && !dark; y++) {
+                dark = Pixels.close(Offscreen.pixel(g, x, y), 0xFF000000, 60);
+            }
+        }
+        assertTrue(dark, "the title is drawn");
+        assertTrue(Pixels.close(Offscreen.pixel(g, 300, 80), 0xFFFFFFFF, 10), "the band is light");
+    }
+}

@@ -1,0 +1,56 @@
+package lagrange.sketch;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.io.File;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import lagrange.FunctionPlot;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import processing.core.PGraphics;
+import processing.data.JSONObject;
+
+class SnapshotsTest {
+
+    @TempDir
+    Path folder;
+
+    private final PGraphics frame = Offscreen.render(
+            new FunctionPlotView(new FunctionPlot(Sketch.SIZE, Sketch.SIZE), Offscreen.FONTS));
+    private final JSONObject data = new JSONObject().setString("mode", "test").setInt("n", 5);
+
+    @Test
+    void snapsArePictureAndDataNumberedOnePastTheHighest() throws Exception {
+        Path pictures = folder.resolve("pictures");
+        Snapshots snapshots = new Snapshots(pictures.toFile());
+        assertEquals("snapped pictures/P000.jpg and P000.json", snapshots.snap(frame, data));
+        assertEquals("snapped pictures/P001.jpg and P001.json", snapshots.snap(frame, data));
+        BufferedImage picture = ImageIO.read(pictures.resolve("P001.jpg").toFile());
+        assertEquals(Sketch.SIZE, picture.getWidth());
+        assertEquals(5, JSONObject.parse(Files.readString(pictures.resolve("P001.json"))).getInt("n"));
+    }
+
+    @Test
+    void anEarlierSnapIsNeverOverwritten() throws Exception {
+        byte[] earlier = {42};
+        Files.write(folder.resolve("P006.json"), earlier);
+        Files.write(folder.resolve("P002.jpg"), earlier);
+        assertEquals("snapped pictures/P007.jpg and P007.json", new Snapshots(folder.toFile()).snap(frame, data));
+        assertArrayEquals(earlier, Files.readAllBytes(folder.resolve("P006.json")));
+        assertArrayEquals(earlier, Files.readAllBytes(folder.resolve("P002.jpg")));
+    }
+
+    @Test
+    void aFolderThatCannotBeMadeIsReportedNotThrown() throws Exception {
+        File blocker = Files.writeString(folder.resolve("a-file"), "not a folder").toFile();
+        String message = new Snapshots(new File(blocker, "pictures")).snap(frame, data);
+        assertTrue(message.startsWith("cannot snap"), message);
+        message = new Snapshots(blocker).snap(frame, data);
+        assertTrue(message.startsWith("cannot snap"), message);
+    }
+}
