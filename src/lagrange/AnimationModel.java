@@ -39,13 +39,14 @@ public final class AnimationModel implements Mode {
     private double grabY;
     private String refusal = "";
 
-    /**
-     * An empty animation in a window of width x height pixels.
-     *
-     * @throws IllegalArgumentException if a size is not finite and positive
-     */
+    /** An empty animation whose keyframes stay in a whole window of the given size in pixels. */
     public AnimationModel(double width, double height) {
-        track = new KeyframeTrack(width, height);
+        this(Area.window(width, height));
+    }
+
+    /** An empty animation whose keyframes' centres stay inside {@code area}. */
+    public AnimationModel(Area area) {
+        track = new KeyframeTrack(area);
     }
 
     @Override

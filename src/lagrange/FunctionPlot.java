@@ -16,8 +16,7 @@ public final class FunctionPlot implements Mode {
     private static final double[] LECTURE_TS = {10, 100, 200, 400, 590};
     private static final double[] LECTURE_YS = {500, 300, 200, 400, 300};
 
-    private final double width;
-    private final double height;
+    private final Area area;
     private final double[] ts = new double[MAX_CONSTRAINTS];
     private final double[] ys = new double[MAX_CONSTRAINTS];
     private int count;
@@ -36,20 +35,29 @@ public final class FunctionPlot implements Mode {
     /** How often the curve was computed: tests check that a frame without an edit costs nothing. */
     int computations;
 
-    /** A plot over a window of the given size in pixels, with the lecture's five constraints. */
+    /** A plot over a whole window of the given size in pixels, with the lecture's five constraints. */
     public FunctionPlot(int width, int height) {
-        if (width < 1 || height < 1) {
-            throw new IllegalArgumentException("window " + width + "x" + height + " is empty");
+        this(width, Area.window(width, height));
+    }
+
+    /**
+     * A plot sampled at pixel columns 0..columns-1, with the lecture's five constraints, which
+     * stay inside {@code area}.
+     */
+    public FunctionPlot(int columns, Area area) {
+        if (columns < 1) {
+            throw new IllegalArgumentException("a plot needs at least one column, not " + columns);
         }
-        this.width = width;
-        this.height = height;
-        columns = new double[width];
-        Arrays.setAll(columns, x -> x);
-        curve = new double[width];
+        this.area = area;
+        this.columns = new double[columns];
+        Arrays.setAll(this.columns, x -> x);
+        curve = new double[columns];
         count = LECTURE_TS.length;
         n = count;
-        System.arraycopy(LECTURE_TS, 0, ts, 0, count);
-        System.arraycopy(LECTURE_YS, 0, ys, 0, count);
+        for (int i = 0; i < count; i++) {
+            ts[i] = area.clampX(LECTURE_TS[i]);
+            ys[i] = area.clampY(LECTURE_YS[i]);
+        }
     }
 
     @Override
@@ -75,9 +83,9 @@ public final class FunctionPlot implements Mode {
     @Override
     public void drag(double x, double y) {
         if (dragging && selected >= 0) {
-            // move by the mouse's step, so the point keeps where it was grabbed; never off the window
-            ts[selected] = clamp(ts[selected] + x - lastX, width - 1);
-            ys[selected] = clamp(ys[selected] + y - lastY, height - 1);
+            // move by the mouse's step, so the point keeps where it was grabbed; never out of the area
+            ts[selected] = area.clampX(ts[selected] + x - lastX);
+            ys[selected] = area.clampY(ys[selected] + y - lastY);
             stale = true;
         }
         lastX = x;
@@ -103,6 +111,9 @@ public final class FunctionPlot implements Mode {
             method = key == 'r' ? Method.RECURSIVE : Method.ITERATIVE;
             stale = true;
         } else if (key == ',') {
+            if (n == 1) {
+                notice = "at least one point: through one point the polynomial is a constant";
+            }
             setN(n - 1);
         } else if (key == '.') {
             more(mouseX, mouseY);
@@ -127,7 +138,7 @@ public final class FunctionPlot implements Mode {
             notice = "at most " + MAX_CONSTRAINTS + " points (keys 0-9)";
             return;
         }
-        double t = clamp(x, width - 1);
+        double t = area.clampX(x);
         for (int i = 0; i < count; i++) {
             if (ts[i] == t) {
                 notice = "no point added: point " + i + " already has t = " + format(t);
@@ -135,7 +146,7 @@ public final class FunctionPlot implements Mode {
             }
         }
         ts[count] = t;
-        ys[count] = clamp(y, height - 1);
+        ys[count] = area.clampY(y);
         selected = count++;
         setN(count);
     }
@@ -186,10 +197,6 @@ public final class FunctionPlot implements Mode {
             }
         }
         return best;
-    }
-
-    private static double clamp(double v, double max) {
-        return Math.max(0, Math.min(v, max));
     }
 
     private static String format(double v) {

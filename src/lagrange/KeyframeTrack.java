@@ -24,22 +24,12 @@ public final class KeyframeTrack {
     /** The smallest radius, so that a disk can still be grabbed. */
     public static final double MIN_RADIUS = 5;
 
-    private final double width;
-    private final double height;
+    private final Area area;
     private final List<Keyframe> keyframes = new ArrayList<>();
 
-    /**
-     * No keyframes yet, in a window of width x height pixels.
-     *
-     * @throws IllegalArgumentException if a size is not finite and positive
-     */
-    public KeyframeTrack(double width, double height) {
-        if (!(width > 0 && height > 0 && Double.isFinite(width) && Double.isFinite(height))) {
-            throw new IllegalArgumentException("the window is " + width + " x " + height
-                    + " pixels: both sizes must be finite and positive");
-        }
-        this.width = width;
-        this.height = height;
+    /** No keyframes yet; their centres will stay inside {@code area}. */
+    public KeyframeTrack(Area area) {
+        this.area = area;
     }
 
     /** A snapshot of the keyframes in time order (unmodifiable). */
@@ -78,13 +68,13 @@ public final class KeyframeTrack {
             return "at most " + MAX_KEYFRAMES + " keyframes: BACKSPACE deletes the selected one";
         }
         double time = keyframes.isEmpty() ? 0 : onGrid(keyframes.get(keyframes.size() - 1).time() + KEYFRAME_SPACING);
-        keyframes.add(KeyframeStyle.newKeyframe(keyframes.size(), time, clampX(x), clampY(y)));
+        keyframes.add(KeyframeStyle.newKeyframe(keyframes.size(), time, area.clampX(x), area.clampY(y)));
         return "";
     }
 
     /** Moves keyframe i to (x, y), clamped into the window. */
     public void move(int i, double x, double y) {
-        keyframes.set(i, keyframes.get(i).withPosition(clampX(x), clampY(y)));
+        keyframes.set(i, keyframes.get(i).withPosition(area.clampX(x), area.clampY(y)));
     }
 
     /** Grows keyframe i's radius by {@code step} pixels (shrinks if negative), refused below {@link #MIN_RADIUS}. */
@@ -138,11 +128,4 @@ public final class KeyframeTrack {
         return (double) Math.round(t * STEPS_PER_SECOND) / STEPS_PER_SECOND;
     }
 
-    private double clampX(double x) {
-        return Math.min(width - 1, Math.max(0, x));
-    }
-
-    private double clampY(double y) {
-        return Math.min(height - 1, Math.max(0, y));
-    }
 }

@@ -16,8 +16,7 @@ public final class SubdivisionCurve implements Mode {
     private static final char BACKSPACE = '\b';
     private static final char DELETE = 127;
 
-    private final double width;
-    private final double height;
+    private final Area area;
     private final List<double[]> points = new ArrayList<>();
     private int levels = DEFAULT_LEVELS;
     private int grabbed = -1;
@@ -30,13 +29,14 @@ public final class SubdivisionCurve implements Mode {
     /** How often the curve was refined: tests check that a frame without an edit costs nothing. */
     int computations;
 
-    /** An empty curve in a window of the given size in pixels. */
+    /** An empty curve whose points stay in a whole window of the given size in pixels. */
     public SubdivisionCurve(int width, int height) {
-        if (width < 1 || height < 1) {
-            throw new IllegalArgumentException("window " + width + "x" + height + " is empty");
-        }
-        this.width = width;
-        this.height = height;
+        this(Area.window(width, height));
+    }
+
+    /** An empty curve whose points stay inside {@code area}. */
+    public SubdivisionCurve(Area area) {
+        this.area = area;
     }
 
     @Override
@@ -46,7 +46,7 @@ public final class SubdivisionCurve implements Mode {
 
     @Override
     public String help() {
-        return "click: add a point   drag a point: move it   r / R: fewer / more rounds\n"
+        return "click: add a point   drag a point: move it   r / R: one level fewer / more\n"
                 + "BACKSPACE: remove the last point   SPACE: clear   p: snap picture   TAB: next mode";
     }
 
@@ -55,7 +55,7 @@ public final class SubdivisionCurve implements Mode {
         notice = "";
         grabbed = pointAt(x, y);
         if (grabbed < 0) {
-            points.add(new double[] {clamp(x, width - 1), clamp(y, height - 1)});
+            points.add(new double[] {area.clampX(x), area.clampY(y)});
             grabbed = points.size() - 1;
             stale = true;
         }
@@ -67,9 +67,9 @@ public final class SubdivisionCurve implements Mode {
     public void drag(double x, double y) {
         if (grabbed >= 0) {
             double[] p = points.get(grabbed);
-            // move by the mouse's step, so the point keeps where it was grabbed; never off the window
-            p[0] = clamp(p[0] + x - lastX, width - 1);
-            p[1] = clamp(p[1] + y - lastY, height - 1);
+            // move by the mouse's step, so the point keeps where it was grabbed; never out of the area
+            p[0] = area.clampX(p[0] + x - lastX);
+            p[1] = area.clampY(p[1] + y - lastY);
             stale = true;
         }
         lastX = x;
@@ -108,7 +108,7 @@ public final class SubdivisionCurve implements Mode {
 
     private void setLevels(int wanted) {
         if (wanted < 0 || wanted > Subdivision.MAX_LEVELS) {
-            notice = "rounds stay between 0 and " + Subdivision.MAX_LEVELS;
+            notice = "the level of subdivision stays between 0 and " + Subdivision.MAX_LEVELS;
             return;
         }
         levels = wanted;
@@ -144,10 +144,6 @@ public final class SubdivisionCurve implements Mode {
             }
         }
         return -1;
-    }
-
-    private static double clamp(double v, double max) {
-        return Math.max(0, Math.min(v, max));
     }
 
     public int size() {

@@ -96,7 +96,7 @@ class AnimationModelTest {
         assertEquals(200, model.pose().orElseThrow().x(), "the pose at the selected keyframe's time follows it");
         model.drag(-50, 900);
         assertEquals(0, model.keyframes().get(0).x(), "clamped into the window");
-        assertEquals(600, model.keyframes().get(0).y());
+        assertEquals(599, model.keyframes().get(0).y());
         model.release();
         model.drag(300, 300);
         assertEquals(0, model.keyframes().get(0).x(), "no drag after release");

@@ -83,6 +83,25 @@ class FunctionPlotTest {
     }
 
     @Test
+    void inAnAreaTheConstraintsStayInsideItAndTheCurveStillSpansEveryColumn() {
+        FunctionPlot inArea = new FunctionPlot(600, new Area(10, 94, 590, 524));
+        assertEquals(590, inArea.t(4), "the lecture's constraints fit the sketch's area");
+        inArea.press(200, 200);
+        inArea.drag(200, -300);
+        assertEquals(94, inArea.y(2));
+        assertEquals(600, inArea.curve().length);
+    }
+
+    @Test
+    void commaAtOnePointSaysWhy() {
+        for (int k = 0; k < 5; k++) {
+            plot.key(',', 0, 0);
+        }
+        assertEquals(1, plot.n());
+        assertTrue(plot.message().contains("at least one point"), plot.message());
+    }
+
+    @Test
     void rAndISwitchTheMethodAndTheCurveStaysTheSame() {
         double[] recursive = plot.curve().clone();
         plot.key('i', 0, 0);

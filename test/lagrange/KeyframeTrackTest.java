@@ -11,7 +11,7 @@ class KeyframeTrackTest {
 
     /** Keyframes at (100, 100), (300, 300), (500, 100) at 0, 1, 2 s. */
     private static KeyframeTrack threeKeyframes() {
-        KeyframeTrack track = new KeyframeTrack(600, 600);
+        KeyframeTrack track = new KeyframeTrack(Area.window(600, 600));
         assertEquals("", track.add(100, 100));
         assertEquals("", track.add(300, 300));
         assertEquals("", track.add(500, 100));
@@ -28,13 +28,13 @@ class KeyframeTrackTest {
         assertEquals(List.of(0.0, 1.0, 2.0), times(track));
         track.add(-40, 700);
         assertEquals(0, track.get(3).x());
-        assertEquals(600, track.get(3).y());
+        assertEquals(599, track.get(3).y());
         assertEquals(KeyframeStyle.newKeyframe(1, 1, 300, 300), track.get(1));
     }
 
     @Test
     void refusesMoreThanTheMaximum() {
-        KeyframeTrack track = new KeyframeTrack(600, 600);
+        KeyframeTrack track = new KeyframeTrack(Area.window(600, 600));
         for (int i = 0; i < KeyframeTrack.MAX_KEYFRAMES; i++) {
             assertEquals("", track.add(50 * i, 50));
         }
@@ -45,7 +45,7 @@ class KeyframeTrackTest {
 
     @Test
     void hitPicksTheDiskWithTheNearestCentre() {
-        KeyframeTrack track = new KeyframeTrack(600, 600);
+        KeyframeTrack track = new KeyframeTrack(Area.window(600, 600));
         track.add(100, 100);
         track.add(130, 100); // radius 32, overlapping the first (radius 20)
         assertEquals(0, track.hit(110, 100));
@@ -97,7 +97,7 @@ class KeyframeTrackTest {
     void movesTurnsRecoloursAndRemoves() {
         KeyframeTrack track = threeKeyframes();
         track.move(1, 650, -10);
-        assertEquals(600, track.get(1).x());
+        assertEquals(599, track.get(1).x());
         assertEquals(0, track.get(1).y());
         double angle = track.get(1).angle();
         track.turn(1, Math.PI / 12);
@@ -113,7 +113,7 @@ class KeyframeTrackTest {
     void snapshotsAreUnmodifiableAndTheWindowMustBeReal() {
         KeyframeTrack track = threeKeyframes();
         assertThrows(UnsupportedOperationException.class, () -> track.keyframes().clear());
-        assertThrows(IllegalArgumentException.class, () -> new KeyframeTrack(0, 600));
-        assertThrows(IllegalArgumentException.class, () -> new KeyframeTrack(600, Double.NaN));
+        assertThrows(IllegalArgumentException.class, () -> Area.window(0, 600));
+        assertThrows(IllegalArgumentException.class, () -> Area.window(600, Double.NaN));
     }
 }

@@ -51,6 +51,18 @@ class SubdivisionCurveTest {
     }
 
     @Test
+    void pointsStayInsideTheirArea() {
+        SubdivisionCurve inArea = new SubdivisionCurve(new Area(10, 94, 590, 524));
+        inArea.press(300, 20);
+        inArea.release();
+        inArea.press(5, 590);
+        inArea.drag(-100, 700);
+        assertEquals(94, inArea.y(0), "a click under the header lands just below it");
+        assertEquals(10, inArea.x(1));
+        assertEquals(524, inArea.y(1));
+    }
+
+    @Test
     void spaceDeletesAllAndBackspaceTheLast() {
         click(100, 100);
         click(200, 100);
@@ -78,7 +90,7 @@ class SubdivisionCurveTest {
             curve.key('r', 0, 0);
         }
         assertEquals(0, curve.levels());
-        assertTrue(curve.message().contains("between 0 and"));
+        assertTrue(curve.message().contains("stays between 0 and 8"), curve.message());
         assertEquals(2, curve.refined().length);
         curve.key('s', 0, 0);
         assertEquals(0, curve.levels());

@@ -2,6 +2,7 @@ package lagrange.sketch;
 
 import java.util.List;
 import lagrange.AnimationModel;
+import lagrange.Area;
 import lagrange.Keyframe;
 import lagrange.KeyframeBlend;
 import lagrange.Mode;
@@ -26,12 +27,21 @@ final class AnimationView implements View {
     /** Above the message line and the help band. */
     static final int TIMELINE_FROM_BOTTOM = 92;
 
+    /** A keyframe's centre stays this far from the free area's edges and the timeline. */
+    private static final double KEYFRAME_MARGIN = 25;
+
     private final AnimationModel animation;
     private final Fonts fonts;
 
     AnimationView(AnimationModel animation, Fonts fonts) {
         this.animation = animation;
         this.fonts = fonts;
+    }
+
+    /** Where keyframes' centres stay: inside the header's free area and above the timeline. */
+    static Area keyframeArea(int width, int height) {
+        Area free = Header.freeArea(width, height, KEYFRAME_MARGIN);
+        return new Area(free.left(), free.top(), free.right(), height - TIMELINE_FROM_BOTTOM - KEYFRAME_MARGIN - 8);
     }
 
     @Override
@@ -54,10 +64,13 @@ final class AnimationView implements View {
                 g.ellipse((float) k.x(), (float) k.y(), 2 * (float) k.radius() + 10, 2 * (float) k.radius() + 10);
             }
             disk(g, k, KEYFRAME_ALPHA, 1);
-            g.fill(0);
-            g.text(i, (float) k.x(), (float) k.y() - 1);
         }
         animation.pose().ifPresent(pose -> disk(g, pose, 255, 2.5f));
+        // the numbers last, so that the animated disk hides none
+        g.fill(0);
+        for (int i = 0; i < keyframes.size(); i++) {
+            g.text(i, (float) keyframes.get(i).x(), (float) keyframes.get(i).y() - 1);
+        }
         drawTimeline(g, keyframes);
     }
 
@@ -98,22 +111,23 @@ final class AnimationView implements View {
         g.text(String.format(java.util.Locale.ROOT, "%.1f s", animation.firstTime()), TIMELINE_MARGIN - 6, y);
         g.textAlign(PConstants.LEFT, PConstants.CENTER);
         g.text(String.format(java.util.Locale.ROOT, "%.1f s", animation.lastTime()), g.width - TIMELINE_MARGIN + 6, y);
-        g.textAlign(PConstants.CENTER, PConstants.TOP);
+        // keyframe numbers above their ticks, as on the disks; the current time below the line
+        g.textAlign(PConstants.CENTER, PConstants.BOTTOM);
         for (int i = 0; i < keyframes.size(); i++) {
             float x = timelineX(g, keyframes.get(i).time());
             g.stroke(i == animation.selected() ? SELECTED_COLOUR : 0);
             g.strokeWeight(i == animation.selected() ? 3 : 1.5f);
             g.line(x, y - 6, x, y + 6);
             g.fill(0);
-            g.text(i, x, y + 8);
+            g.text(i, x, y - 7);
         }
         float now = timelineX(g, animation.time());
         g.stroke(NOW_COLOUR);
         g.strokeWeight(3);
-        g.line(now, y - 12, now, y + 4);
+        g.line(now, y - 4, now, y + 12);
         g.fill(NOW_COLOUR);
-        g.textAlign(PConstants.CENTER, PConstants.BOTTOM);
-        g.text(seconds(animation.time()), now, y - 13);
+        g.textAlign(PConstants.CENTER, PConstants.TOP);
+        g.text(seconds(animation.time()), now, y + 13);
     }
 
     private float timelineX(PGraphics g, double t) {
@@ -134,9 +148,13 @@ final class AnimationView implements View {
     @Override
     public String status() {
         int count = animation.keyframes().size();
+        if (count == 0) {
+            return "no keyframes yet   scheme: " + animation.scheme().label();
+        }
+        int used = animation.blend().support(animation.time()).size();
         String scheme = animation.scheme() == KeyframeBlend.Scheme.GLOBAL
-                ? "global polynomial through all " + count + " keyframes"
-                : "local cubic through the 4 keyframes around t";
+                ? "global: the polynomial through all " + count + (count == 1 ? " keyframe" : " keyframes")
+                : "local: the polynomial through the " + used + (used == 1 ? " keyframe" : " keyframes") + " around t";
         return scheme + "   t = " + seconds(animation.time()) + "   " + (animation.isPlaying() ? "playing" : "paused");
     }
 
@@ -159,6 +177,7 @@ final class AnimationView implements View {
                 .setString("scheme", animation.scheme().label())
                 .setDouble("time", animation.time())
                 .setBoolean("playing", animation.isPlaying())
+                .setInt("selected", animation.selected())
                 .setJSONArray("keyframes", keyframes);
     }
 }

@@ -51,7 +51,8 @@ final class FunctionPlotView implements View {
     @Override
     public String status() {
         String selected = plot.selected() < 0 ? "none (press a point or 0-9)" : Integer.toString(plot.selected());
-        return "method: " + plot.method().label() + "   n = " + plot.n() + " points   selected: " + selected;
+        return "method: " + plot.method().label() + "   n = " + plot.n() + (plot.n() == 1 ? " point" : " points")
+                + "   selected: " + selected;
     }
 
     @Override
@@ -92,6 +93,7 @@ final class FunctionPlotView implements View {
                 .setString("mode", plot.name())
                 .setJSONArray("constraints", constraints)
                 .setInt("n", plot.n())
+                .setInt("selected", plot.selected())
                 .setString("method", plot.method().label());
     }
 }

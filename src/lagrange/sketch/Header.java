@@ -1,6 +1,7 @@
 package lagrange.sketch;
 
 import java.io.File;
+import lagrange.Area;
 import lagrange.Mode;
 import processing.core.PApplet;
 import processing.core.PConstants;
@@ -20,7 +21,7 @@ final class Header {
     static final int PICTURE_WIDTH = 72;
     static final int PICTURE_HEIGHT = 90;
     private static final int STATUS_BASELINE = 76;
-    static final int TOP_BAND = 84;
+    private static final int TOP_BAND = 84;
     private static final int BOTTOM_BAND = 46;
     private static final int MARGIN = 10;
     private static final int MESSAGE_LINE = 16;
@@ -61,6 +62,15 @@ final class Header {
     }
 
     /**
+     * The part of a window of this size that the header's bands and the message line leave free,
+     * less {@code margin} on every side: where points stay whole and visible.
+     */
+    static Area freeArea(int width, int height, double margin) {
+        return new Area(margin, TOP_BAND + margin, width - margin,
+                height - BOTTOM_BAND - MESSAGE_LINE - 4 - margin);
+    }
+
+    /**
      * Draws the header over a view's drawing: mode {@code index} of {@code modes}, with the
      * view's status and the mode's help and message, and the sketch's own {@code notice} (such as a snap's result).
      */
@@ -95,10 +105,14 @@ final class Header {
         }
 
         g.textAlign(PConstants.LEFT, PConstants.BASELINE);
-        String message = String.join("   ", nonEmpty(mode.message(), notice));
+        String message = String.join("\n", nonEmpty(mode.message(), notice));
         if (!message.isEmpty()) {
-            // on a band of its own, so that a curve behind it never hides a word; two lines if long
-            int lines = g.textWidth(message) > g.width - 2 * MARGIN ? 2 : 1;
+            // on a band of its own, so that a curve behind it never hides a word; a line for each
+            // message, and one more for a message too long for one
+            int lines = 0;
+            for (String line : message.split("\n")) {
+                lines += g.textWidth(line) > g.width - 2 * MARGIN ? 2 : 1;
+            }
             int top = g.height - BOTTOM_BAND - MESSAGE_LINE * lines - 4;
             g.noStroke();
             g.fill(255, 210);

@@ -2,6 +2,7 @@ package lagrange.sketch;
 
 import java.util.List;
 import lagrange.AnimationModel;
+import lagrange.Area;
 import lagrange.FunctionPlot;
 import lagrange.Mode;
 import lagrange.SubdivisionCurve;
@@ -38,10 +39,11 @@ public class Sketch extends PApplet {
         header = new Header(sketchFile("data"), this, fonts);
         surface.setTitle(header.title);
         snapshots = new Snapshots(sketchFile("pictures"));
+        Area points = Header.freeArea(width, height, NumberedDisk.DIAMETER / 2);
         views = List.of(
-                new FunctionPlotView(new FunctionPlot(width, height), fonts),
-                new SubdivisionCurveView(new SubdivisionCurve(width, height), fonts),
-                new AnimationView(new AnimationModel(width, height), fonts));
+                new FunctionPlotView(new FunctionPlot(width, points), fonts),
+                new SubdivisionCurveView(new SubdivisionCurve(points), fonts),
+                new AnimationView(new AnimationModel(AnimationView.keyframeArea(width, height)), fonts));
     }
 
     private Mode mode() {

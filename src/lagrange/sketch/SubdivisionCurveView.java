@@ -78,7 +78,7 @@ final class SubdivisionCurveView implements View {
 
     @Override
     public String status() {
-        return "rounds of subdivision: " + curve.levels() + " of " + Subdivision.MAX_LEVELS
+        return "subdivision level: " + curve.levels() + " of " + Subdivision.MAX_LEVELS
                 + "   " + curve.size() + " points, " + curve.refined().length + " on the curve";
     }
 

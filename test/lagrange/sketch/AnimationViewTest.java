@@ -72,7 +72,7 @@ class AnimationViewTest {
                     AnimationView.SELECTED_COLOUR), "tick at " + k.time() + " s");
         }
         int now = Math.round(AnimationView.timelineX(g.width, 1.5, 0, 3));
-        assertTrue(Offscreen.near(g, now, y - 8, 1, AnimationView.NOW_COLOUR), "the current time");
+        assertTrue(Offscreen.near(g, now, y + 8, 1, AnimationView.NOW_COLOUR), "the current time");
     }
 
     @Test

@@ -70,6 +70,29 @@ class HeaderTest {
     }
 
     @Test
+    void theFreeAreaLeavesTheBandsAndTheMessageLineClear() {
+        lagrange.Area free = Header.freeArea(Sketch.SIZE, Sketch.SIZE, 10);
+        PGraphics g = new PGraphicsJava2D();
+        g.setParent(Offscreen.APPLET);
+        g.setPrimary(false);
+        g.setSize(Sketch.SIZE, Sketch.SIZE);
+        g.beginDraw();
+        g.background(0);
+        FunctionPlot plot = new FunctionPlot(Sketch.SIZE, Sketch.SIZE);
+        plot.key('9', 0, 0); // a message, so that the message line is drawn too
+        new Header(data.toFile(), Offscreen.APPLET, Offscreen.FONTS).draw(g, 0, 3,
+                new FunctionPlotView(plot, Offscreen.FONTS), "");
+        g.endDraw();
+        g.loadPixels();
+        // on black, every pixel the header covers turns light: the free area, with its margin, stays black
+        for (int x = (int) free.left() - 10; x <= free.right() + 9; x += 5) {
+            assertEquals(0xFF000000, Offscreen.pixel(g, x, (int) free.top() - 10), "top at x = " + x);
+            assertEquals(0xFF000000, Offscreen.pixel(g, x, (int) free.bottom() + 9), "bottom at x = " + x);
+        }
+        assertTrue(Offscreen.pixel(g, 300, (int) free.top() - 11) != 0xFF000000, "the header band ends there");
+    }
+
+    @Test
     void theHeaderTextIsDarkOnItsLightBand() {
         PGraphics g = draw(header());
         // some pixel of the title's letters is dark: the text is drawn, over a light band
