@@ -18,8 +18,8 @@ final class Header {
 
     static final String AUTHOR_FILE = "author.json";
     static final String PICTURE_FILE = "pic.jpg";
-    static final int PICTURE_WIDTH = 72;
-    static final int PICTURE_HEIGHT = 90;
+    static final int PICTURE_WIDTH = 61;
+    static final int PICTURE_HEIGHT = 76;
     private static final int STATUS_BASELINE = 76;
     private static final int TOP_BAND = 84;
     private static final int BOTTOM_BAND = 46;
