@@ -93,9 +93,7 @@ public final class Neville {
      */
     public static void sample(Method method, double[] ts, double[] ps, double[] at, double[] out) {
         Validation.requireNodes(ts, ps);
-        for (int k = 0; k < at.length; k++) {
-            Validation.requireFinite(at[k], "at[" + k + "]");
-        }
+        Validation.requireFinite(at, "at");
         if (out.length < at.length) {
             throw new IllegalArgumentException(
                     "out has " + out.length + " places for " + at.length + " samples");

@@ -14,8 +14,8 @@ final class Validation {
         if (ts.length == 0) {
             throw new IllegalArgumentException("ts (the nodes) is empty: at least one constraint is needed");
         }
+        requireFinite(ts, "ts");
         for (int i = 0; i < ts.length; i++) {
-            requireFinite(ts[i], "ts[" + i + "]");
             for (int k = 0; k < i; k++) {
                 if (ts[k] == ts[i]) {
                     throw new IllegalArgumentException("ts[" + k + "] and ts[" + i + "] are equal ("
@@ -35,8 +35,18 @@ final class Validation {
             throw new IllegalArgumentException("ts has " + ts.length + " nodes but ps has "
                     + ps.length + " values: they must be of the same length");
         }
-        for (int i = 0; i < ps.length; i++) {
-            requireFinite(ps[i], "ps[" + i + "]");
+        requireFinite(ps, "ps");
+    }
+
+    /**
+     * Every element finite, the message naming the first that is not, e.g. "at[3]". The name is
+     * put together only then: a plot checks 600 parameters, and builds no string for them.
+     */
+    static void requireFinite(double[] xs, String name) {
+        for (int i = 0; i < xs.length; i++) {
+            if (!Double.isFinite(xs[i])) {
+                requireFinite(xs[i], name + "[" + i + "]");
+            }
         }
     }
 

@@ -1,0 +1,105 @@
+package lagrange.sketch;
+
+import java.util.concurrent.TimeUnit;
+import lagrange.FunctionPlot;
+import lagrange.Neville.Method;
+import lagrange.Subdivision;
+import lagrange.SubdivisionCurve;
+import lagrange.bench.SubdivisionBenchmark;
+import org.openjdk.jmh.annotations.Benchmark;
+import org.openjdk.jmh.annotations.BenchmarkMode;
+import org.openjdk.jmh.annotations.Fork;
+import org.openjdk.jmh.annotations.Measurement;
+import org.openjdk.jmh.annotations.Mode;
+import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Scope;
+import org.openjdk.jmh.annotations.Setup;
+import org.openjdk.jmh.annotations.State;
+import org.openjdk.jmh.annotations.Warmup;
+import processing.awt.PGraphicsJava2D;
+import processing.core.PApplet;
+
+/**
+ * One frame of each mode at its heaviest allowed settings, drawn as Sketch.draw() draws it
+ * (background, the mode's view, the header) into an offscreen Java2D canvas of the window's size
+ * with the window's smooth(4), a drag before each frame so that the curve is computed again. It
+ * lives in lagrange.sketch because the views are package-private.
+ */
+@State(Scope.Thread)
+@BenchmarkMode(Mode.AverageTime)
+@OutputTimeUnit(TimeUnit.MICROSECONDS)
+@Fork(value = 1, jvmArgsAppend = "-Djava.awt.headless=true")
+@Warmup(iterations = 3, time = 1)
+@Measurement(iterations = 5, time = 1)
+public class FrameBenchmark {
+
+    private PGraphicsJava2D g;
+    private Header header;
+    private FunctionPlotView plotView;
+    private SubdivisionCurveView curveView;
+    /** Where the mouse pressed in each mode; dragging, it goes one pixel down and back. */
+    private double[] plotPress;
+    private double[] curvePress;
+    private double dragStep;
+
+    @Setup
+    public void modes() {
+        PApplet applet = new PApplet();
+        Fonts fonts = new Fonts();
+        header = new Header(applet, fonts);
+        g = new PGraphicsJava2D();
+        g.setParent(applet);
+        g.setPrimary(false);
+        g.smooth(4);
+        g.setSize(Sketch.SIZE, Sketch.SIZE);
+
+        // Part A: the lecture's 5 constraints, 5 more added with '.', recursive (the default).
+        FunctionPlot plot = new FunctionPlot(Sketch.SIZE, Sketch.SIZE);
+        for (int t = 50; plot.count() < FunctionPlot.MAX_CONSTRAINTS; t += 100) {
+            plot.key('.', t, 250);
+        }
+        if (plot.n() != FunctionPlot.MAX_CONSTRAINTS || plot.method() != Method.RECURSIVE) {
+            throw new IllegalStateException("Part A is not at 10 constraints, recursive");
+        }
+        plotPress = new double[] {plot.t(4), plot.y(4)};
+        plot.press(plotPress[0], plotPress[1]);
+        plotView = new FunctionPlotView(plot, fonts);
+
+        // Part B: 30 clicked points, refined MAX_LEVELS times.
+        SubdivisionCurve curve = new SubdivisionCurve(Sketch.SIZE, Sketch.SIZE);
+        for (double[] p : SubdivisionBenchmark.zigzag(30)) {
+            curve.press(p[0], p[1]);
+            curve.release();
+        }
+        while (curve.levels() < Subdivision.MAX_LEVELS) {
+            curve.key('R', 0, 0);
+        }
+        if (curve.refined().length != (30 - 1) * (1 << Subdivision.MAX_LEVELS) + 1) {
+            throw new IllegalStateException("Part B is not at 30 points, MAX_LEVELS");
+        }
+        curvePress = new double[] {curve.x(15), curve.y(15)};
+        curve.press(curvePress[0], curvePress[1]);
+        curveView = new SubdivisionCurveView(curve, fonts);
+    }
+
+    private PGraphicsJava2D frame(View view, double[] press, int index) {
+        dragStep = 1 - dragStep;
+        view.mode().drag(press[0], press[1] + dragStep);
+        g.beginDraw();
+        g.background(255);
+        view.draw(g);
+        header.draw(g, index, 2, view, "");
+        g.endDraw();
+        return g;
+    }
+
+    @Benchmark
+    public PGraphicsJava2D functionPlot() {
+        return frame(plotView, plotPress, 0);
+    }
+
+    @Benchmark
+    public PGraphicsJava2D subdivisionCurve() {
+        return frame(curveView, curvePress, 1);
+    }
+}
