@@ -173,7 +173,6 @@
                   <executable>java</executable>
                   <classpathScope>test</classpathScope>
                   <arguments>
-                    <argument>-Djava.awt.headless=true</argument>
                     <argument>-classpath</argument>
                     <classpath/>
                     <argument>org.openjdk.jmh.Main</argument>
