@@ -1,7 +1,10 @@
 package lagrange.sketch;
 
 import java.util.concurrent.TimeUnit;
+import lagrange.AnimationModel;
 import lagrange.FunctionPlot;
+import lagrange.KeyframeBlend;
+import lagrange.KeyframeTrack;
 import lagrange.Neville.Method;
 import lagrange.Subdivision;
 import lagrange.SubdivisionCurve;
@@ -21,7 +24,7 @@ import processing.core.PApplet;
 
 /**
  * One frame of each mode at its heaviest allowed settings, drawn as Sketch.draw() draws it
- * (background, the mode's view, the header) into an offscreen Java2D canvas of the window's size
+ * (the mode advances by a 60th of a second; background, the mode's view, the header) into an offscreen Java2D canvas of the window's size
  * with the window's smooth(4), a drag before each frame so that the curve is computed again. It
  * lives in lagrange.sketch because the views are package-private.
  */
@@ -33,13 +36,18 @@ import processing.core.PApplet;
 @Measurement(iterations = 5, time = 1)
 public class FrameBenchmark {
 
+    /** The modes of Sketch, in its order. */
+    private static final int MODES = 3;
+
     private PGraphicsJava2D g;
     private Header header;
     private FunctionPlotView plotView;
     private SubdivisionCurveView curveView;
+    private AnimationView animationView;
     /** Where the mouse pressed in each mode; dragging, it goes one pixel down and back. */
     private double[] plotPress;
     private double[] curvePress;
+    private double[] animationPress;
     private double dragStep;
 
     @Setup
@@ -80,15 +88,32 @@ public class FrameBenchmark {
         curvePress = new double[] {curve.x(15), curve.y(15)};
         curve.press(curvePress[0], curvePress[1]);
         curveView = new SubdivisionCurveView(curve, fonts);
+
+        // Animation: 10 keyframes (the most), the global blend (a polynomial through all of
+        // them), playing, while keyframe 5 is dragged.
+        AnimationModel animation = new AnimationModel(Sketch.SIZE, Sketch.SIZE);
+        for (int i = 0; i < KeyframeTrack.MAX_KEYFRAMES; i++) {
+            animation.press(50 + 55 * i, i % 2 == 0 ? 200 : 420);
+            animation.release();
+        }
+        animation.key(' ', 0, 0);
+        if (animation.keyframes().size() != KeyframeTrack.MAX_KEYFRAMES
+                || animation.scheme() != KeyframeBlend.Scheme.GLOBAL || !animation.isPlaying()) {
+            throw new IllegalStateException("the animation is not at 10 keyframes, global, playing");
+        }
+        animationPress = new double[] {animation.keyframes().get(5).x(), animation.keyframes().get(5).y()};
+        animation.press(animationPress[0], animationPress[1]);
+        animationView = new AnimationView(animation, fonts);
     }
 
     private PGraphicsJava2D frame(View view, double[] press, int index) {
         dragStep = 1 - dragStep;
         view.mode().drag(press[0], press[1] + dragStep);
+        view.mode().advance(1.0 / 60);
         g.beginDraw();
         g.background(255);
         view.draw(g);
-        header.draw(g, index, 2, view, "");
+        header.draw(g, index, MODES, view, "");
         g.endDraw();
         return g;
     }
@@ -101,5 +126,10 @@ public class FrameBenchmark {
     @Benchmark
     public PGraphicsJava2D subdivisionCurve() {
         return frame(curveView, curvePress, 1);
+    }
+
+    @Benchmark
+    public PGraphicsJava2D animation() {
+        return frame(animationView, animationPress, 2);
     }
 }
