@@ -32,7 +32,9 @@ import processing.core.PApplet;
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MICROSECONDS)
 @Fork(value = 1, jvmArgsAppend = "-Djava.awt.headless=true")
-@Warmup(iterations = 3, time = 1)
+// Java2D's drawing code takes longer to compile than the models': with 3 warm-up seconds the
+// frames still got faster through the measured ones, so this class warms up for 10.
+@Warmup(iterations = 10, time = 1)
 @Measurement(iterations = 5, time = 1)
 public class FrameBenchmark {
 
