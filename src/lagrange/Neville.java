@@ -96,9 +96,7 @@ public final class Neville {
         if (at == null || out == null) {
             throw new IllegalArgumentException((at == null ? "at" : "out") + " is null");
         }
-        for (int k = 0; k < at.length; k++) {
-            Validation.requireFinite(at[k], "at[" + k + "]");
-        }
+        Validation.requireFinite(at, "at");
         if (out.length < at.length) {
             throw new IllegalArgumentException(
                     "out has " + out.length + " places for " + at.length + " samples");
