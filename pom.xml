@@ -52,6 +52,20 @@
       <version>3.6.1</version>
       <scope>test</scope>
     </dependency>
+    <dependency>
+      <!-- JMH compiles the benchmarks (test/**/*Benchmark.java) with the tests, so that they
+           never fall behind the code; Surefire runs no *Benchmark class, the bench profile does -->
+      <groupId>org.openjdk.jmh</groupId>
+      <artifactId>jmh-core</artifactId>
+      <version>${jmh.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.openjdk.jmh</groupId>
+      <artifactId>jmh-generator-annprocess</artifactId>
+      <version>${jmh.version}</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>
@@ -75,9 +89,6 @@
         <version>3.13.0</version>
         <configuration>
           <compilerArgs><arg>-Xlint:all</arg></compilerArgs>
-          <!-- The JMH benchmarks (*Benchmark.java under test/) need JMH, which only the bench
-               profile below brings: the normal build neither compiles nor runs them. -->
-          <testExcludes><testExclude>**/*Benchmark.java</testExclude></testExcludes>
         </configuration>
       </plugin>
       <plugin>
@@ -130,37 +141,15 @@
 
   <profiles>
     <profile>
-      <!-- mvn -q -Pbench verify: compiles the JMH benchmarks with the tests (JMH's annotation
-           processor generates the harness), skips the tests, and runs every benchmark once in
-           the verify phase; results in target/jmh-result.txt. JMH is a test-scope dependency of
-           this profile only, so neither the sketch nor the normal test run sees it. -->
+      <!-- mvn -q -Pbench verify: skips the tests and runs every JMH benchmark once in the verify
+           phase; results in target/jmh-result.txt. JMH is a test-scope dependency: the sketch
+           never sees it. -->
       <id>bench</id>
       <properties>
         <skipTests>true</skipTests>
       </properties>
-      <dependencies>
-        <dependency>
-          <groupId>org.openjdk.jmh</groupId>
-          <artifactId>jmh-core</artifactId>
-          <version>${jmh.version}</version>
-          <scope>test</scope>
-        </dependency>
-        <dependency>
-          <groupId>org.openjdk.jmh</groupId>
-          <artifactId>jmh-generator-annprocess</artifactId>
-          <version>${jmh.version}</version>
-          <scope>test</scope>
-        </dependency>
-      </dependencies>
       <build>
         <plugins>
-          <plugin>
-            <groupId>org.apache.maven.plugins</groupId>
-            <artifactId>maven-compiler-plugin</artifactId>
-            <configuration>
-              <testExcludes combine.self="override"/>
-            </configuration>
-          </plugin>
           <plugin>
             <groupId>org.codehaus.mojo</groupId>
             <artifactId>exec-maven-plugin</artifactId>

@@ -54,9 +54,9 @@ public class FrameBenchmark {
 
     @Setup
     public void modes() {
-        PApplet applet = new PApplet();
+        PApplet applet = Offscreen.APPLET;
         Fonts fonts = new Fonts();
-        header = new Header(applet, fonts);
+        header = new Header(new java.io.File("data"), applet, fonts);
         g = new PGraphicsJava2D();
         g.setParent(applet);
         g.setPrimary(false);
