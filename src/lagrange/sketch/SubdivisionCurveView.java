@@ -1,6 +1,7 @@
 package lagrange.sketch;
 
 import lagrange.Mode;
+import lagrange.Polyline;
 import lagrange.Subdivision;
 import lagrange.SubdivisionCurve;
 import processing.core.PGraphics;
@@ -13,14 +14,18 @@ final class SubdivisionCurveView implements View {
     static final int CURVE_COLOUR = 0xFF1040C0;
     static final int POLYGON_COLOUR = 0xFFB8B8B8;
     private static final float CURVE_WEIGHT = 3;
-    /**
-     * Pixels between drawn vertices: a chord of c pixels strays c^2 / 8R from a curve bending
-     * with radius R, under 0.2 pixel for R of 6 pixels or more.
-     */
-    private static final double MIN_STEP = 3;
+    /** Pixels a left-out refined point may stray from the drawn chord: invisible under the stroke. */
+    private static final double TOLERANCE = 0.25;
+    /** The most refined steps one drawn chord replaces, which bounds the cost of finding it. */
+    private static final int MAX_RUN = 16;
 
     private final SubdivisionCurve curve;
     private final Fonts fonts;
+    /** The refined curve whose drawn vertices xs, ys (the first {@code vertices}) hold. */
+    private double[][] drawnCurve;
+    private float[] xs = new float[0];
+    private float[] ys = new float[0];
+    private int vertices;
 
     SubdivisionCurveView(SubdivisionCurve curve, Fonts fonts) {
         this.curve = curve;
@@ -52,26 +57,25 @@ final class SubdivisionCurveView implements View {
     }
 
     /**
-     * The refined points, leaving out each within {@link #MIN_STEP} of the last one drawn, but
-     * never a clicked point (every 2^levels-th): Java2D's cost grows with the vertices stroked,
-     * and at high levels most steps are a fraction of a pixel.
+     * The refined curve through the vertices {@link Polyline#simplify} keeps: Java2D's cost grows
+     * with the vertices it strokes, and at high levels most of them lie on a straight chord to
+     * well within a pixel. They are found again only when the curve is refined again.
      */
     private void drawCurve(PGraphics g, double[][] refined) {
-        int spacing = 1 << curve.levels();
+        if (refined != drawnCurve) {
+            drawnCurve = refined;
+            if (xs.length < refined.length) {
+                xs = new float[refined.length];
+                ys = new float[refined.length];
+            }
+            vertices = Polyline.simplify(refined, 1 << curve.levels(), TOLERANCE, MAX_RUN, xs, ys);
+        }
         g.noFill();
         g.stroke(CURVE_COLOUR);
         g.strokeWeight(CURVE_WEIGHT);
         g.beginShape();
-        double lastX = Double.NaN;
-        double lastY = Double.NaN;
-        for (int k = 0; k < refined.length; k++) {
-            double x = refined[k][0];
-            double y = refined[k][1];
-            if (k % spacing == 0 || Math.hypot(x - lastX, y - lastY) >= MIN_STEP) {
-                g.vertex((float) x, (float) y);
-                lastX = x;
-                lastY = y;
-            }
+        for (int k = 0; k < vertices; k++) {
+            g.vertex(xs[k], ys[k]);
         }
         g.endShape();
     }
