@@ -44,7 +44,7 @@ final class Header {
         PImage image = pictureFile.isFile() ? applet.loadImage(pictureFile.getAbsolutePath()) : null;
         picture = image != null && image.width > 0 ? image : null;
         pictureProblem = picture != null ? ""
-                : pictureFile.isFile() ? "data/pic.jpg\nis unreadable" : "no picture:\nput one in\ndata/pic.jpg";
+                : pictureFile.isFile() ? "data/\npic.jpg\nis not an\nimage" : "no picture:\nput one\nin data/\npic.jpg";
     }
 
     private static JSONObject readAuthor(File file, PApplet applet) {
@@ -72,12 +72,11 @@ final class Header {
 
     /**
      * Draws the header over a view's drawing: mode {@code index} of {@code modes}, with the
-     * view's status and the mode's help and message, and the sketch's own {@code notice} (such as a snap's result).
+     * view's status and the mode's help and message, and the sketch's own {@code notice} (such
+     * as a snap's result).
      */
     void draw(PGraphics g, int index, int modes, View view, String notice) {
         Mode mode = view.mode();
-        int right = g.width - MARGIN;
-        int pictureLeft = right - PICTURE_WIDTH;
         g.noStroke();
         g.fill(255, 210);
         g.rect(0, 0, g.width, TOP_BAND);
@@ -92,36 +91,47 @@ final class Header {
         g.text("mode " + (index + 1) + " of " + modes + ": " + mode.name() + "   (TAB: next mode)", MARGIN, 58);
         g.fill(view.statusColour());
         g.text(view.status(), MARGIN, STATUS_BASELINE);
-
-        if (picture != null) {
-            g.image(picture, pictureLeft, 6, PICTURE_WIDTH, PICTURE_HEIGHT);
-        } else {
-            g.stroke(120);
-            g.fill(240);
-            g.rect(pictureLeft, 6, PICTURE_WIDTH, PICTURE_HEIGHT);
-            g.fill(MESSAGE_COLOUR);
-            g.textAlign(PConstants.CENTER, PConstants.CENTER);
-            g.text(pictureProblem, pictureLeft + PICTURE_WIDTH / 2f, 6 + PICTURE_HEIGHT / 2f);
-        }
-
-        g.textAlign(PConstants.LEFT, PConstants.BASELINE);
-        String message = String.join("\n", nonEmpty(mode.message(), notice));
-        if (!message.isEmpty()) {
-            // on a band of its own, so that a curve behind it never hides a word; a line for each
-            // message, and one more for a message too long for one
-            int lines = 0;
-            for (String line : message.split("\n")) {
-                lines += g.textWidth(line) > g.width - 2 * MARGIN ? 2 : 1;
-            }
-            int top = g.height - BOTTOM_BAND - MESSAGE_LINE * lines - 4;
-            g.noStroke();
-            g.fill(255, 210);
-            g.rect(0, top, g.width, g.height - BOTTOM_BAND - top);
-            g.fill(MESSAGE_COLOUR);
-            g.text(message, MARGIN, top + 2, g.width - 2 * MARGIN, MESSAGE_LINE * lines + 4);
-        }
+        drawPicture(g);
+        drawMessages(g, String.join("\n", nonEmpty(mode.message(), notice)));
         g.fill(0);
+        g.textAlign(PConstants.LEFT, PConstants.BASELINE);
         g.text(mode.help(), MARGIN, g.height - BOTTOM_BAND + 4, g.width - 2 * MARGIN, BOTTOM_BAND - 4);
+    }
+
+    /** The author's picture at the top right, or a box that says why there is none. */
+    private void drawPicture(PGraphics g) {
+        int left = g.width - MARGIN - PICTURE_WIDTH;
+        if (picture != null) {
+            g.image(picture, left, 6, PICTURE_WIDTH, PICTURE_HEIGHT);
+            return;
+        }
+        g.stroke(120);
+        g.fill(240);
+        g.rect(left, 6, PICTURE_WIDTH, PICTURE_HEIGHT);
+        g.fill(MESSAGE_COLOUR);
+        g.textAlign(PConstants.CENTER, PConstants.CENTER);
+        g.text(pictureProblem, left + PICTURE_WIDTH / 2f, 6 + PICTURE_HEIGHT / 2f);
+    }
+
+    /**
+     * The messages, one a line, on a band of their own above the help, so that a curve behind
+     * them never hides a word; a message too long for one line gets two.
+     */
+    private static void drawMessages(PGraphics g, String messages) {
+        if (messages.isEmpty()) {
+            return;
+        }
+        int lines = 0;
+        for (String line : messages.split("\n")) {
+            lines += g.textWidth(line) > g.width - 2 * MARGIN ? 2 : 1;
+        }
+        int top = g.height - BOTTOM_BAND - MESSAGE_LINE * lines - 4;
+        g.noStroke();
+        g.fill(255, 210);
+        g.rect(0, top, g.width, g.height - BOTTOM_BAND - top);
+        g.fill(MESSAGE_COLOUR);
+        g.textAlign(PConstants.LEFT, PConstants.BASELINE);
+        g.text(messages, MARGIN, top + 2, g.width - 2 * MARGIN, MESSAGE_LINE * lines + 4);
     }
 
     private static String[] nonEmpty(String... texts) {

@@ -52,7 +52,7 @@ class HeaderTest {
     void withoutAnyFileTheSketchSaysWhereTheyGo() {
         Header header = header();
         assertTrue(header.name.contains("data/author.json"), header.name);
-        assertTrue(header.pictureProblem.contains("data/pic.jpg"), header.pictureProblem);
+        assertTrue(header.pictureProblem.contains("in data/\npic.jpg"), header.pictureProblem);
         draw(header);
     }
 
@@ -61,7 +61,7 @@ class HeaderTest {
         Files.writeString(data.resolve(Header.PICTURE_FILE), "this is no JPEG");
         Files.writeString(data.resolve(Header.AUTHOR_FILE), "{ not json");
         Header header = header();
-        assertTrue(header.pictureProblem.contains("unreadable"), header.pictureProblem);
+        assertTrue(header.pictureProblem.contains("is not an\nimage"), header.pictureProblem);
         assertTrue(header.name.contains("data/author.json"));
         PGraphics g = draw(header);
         // the grey box that stands for the picture
