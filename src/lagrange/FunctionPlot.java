@@ -104,6 +104,7 @@ public final class FunctionPlot implements Mode {
             int digit = key - '0';
             if (digit < n) {
                 selected = digit;
+                dragging = false; // the drag goes on moving nothing, not the point just selected
             } else {
                 notice = "there is no point " + digit + ": points 0.." + (n - 1) + " are in use";
             }
@@ -148,6 +149,7 @@ public final class FunctionPlot implements Mode {
         ts[count] = t;
         ys[count] = area.clampY(y);
         selected = count++;
+        dragging = false;
         setN(count);
     }
 

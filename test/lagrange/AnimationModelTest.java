@@ -202,6 +202,42 @@ class AnimationModelTest {
         assertEquals(Scheme.GLOBAL, model.scheme());
     }
 
+    /**
+     * The lecture's "lack of local control": moving keyframe 1 of 7 changes the global path
+     * everywhere, but the local path only where keyframe 1 is among the 4 around t (before 3 s).
+     */
+    @Test
+    void movingOneKeyframeChangesTheLocalPathOnlyNearItAndTheGlobalPathEverywhere() {
+        for (Scheme scheme : Scheme.values()) {
+            AnimationModel model = new AnimationModel(600, 600);
+            for (int k = 0; k < 7; k++) {
+                model.press(50 + 80 * k, k % 2 == 0 ? 200 : 400);
+                model.release();
+            }
+            if (scheme == Scheme.LOCAL) {
+                type(model, "g");
+            }
+            PathSamples before = model.path();
+            model.press(130, 400);
+            model.drag(130, 300);
+            model.release();
+            PathSamples after = model.path();
+            int changedAfterThree = 0;
+            for (int i = 0; i < after.size(); i++) {
+                if (after.time(i) > 3 && after.y(i) != before.y(i)) {
+                    changedAfterThree++;
+                }
+            }
+            if (scheme == Scheme.LOCAL) {
+                assertEquals(0, changedAfterThree, "local: nothing after 3 s moves");
+            } else {
+                assertTrue(changedAfterThree > 0, "global: the path moves after 3 s too");
+            }
+            assertNotEquals(before.y(AnimationModel.PATH_SAMPLES / 8), after.y(AnimationModel.PATH_SAMPLES / 8),
+                    "both move near keyframe 1");
+        }
+    }
+
     @Test
     void playbackLoopsFromTheFirstKeyframeToTheLast() {
         AnimationModel model = threeKeyframes();

@@ -66,6 +66,15 @@ class FunctionPlotTest {
     }
 
     @Test
+    void aPointSelectedByKeyDuringADragIsNotDragged() {
+        plot.press(200, 200);
+        plot.key('0', 0, 0);
+        plot.drag(250, 250);
+        assertEquals(10, plot.t(0));
+        assertEquals(200, plot.t(2));
+    }
+
+    @Test
     void aDragAfterTheReleaseMovesNothing() {
         plot.press(200, 200);
         plot.release();

@@ -25,7 +25,7 @@ final class Header {
     private static final int BOTTOM_BAND = 46;
     private static final int MARGIN = 10;
     private static final int MESSAGE_LINE = 16;
-    private static final int MESSAGE_COLOUR = 0xFFB00020;
+    static final int MESSAGE_COLOUR = 0xFFB00020;
 
     final String title;
     final String name;

@@ -88,6 +88,7 @@ class AnimationViewTest {
         int x = (int) Math.round(Neville.iterative(times, xs, t));
         int y = (int) Math.round(Neville.iterative(times, ys, t));
         assertTrue(Offscreen.near(g, x, y, 1, AnimationView.PATH_COLOUR), "path at " + t + " s");
+        assertTrue(!Offscreen.near(g, x, y - 12, 0, AnimationView.PATH_COLOUR), "and only there");
     }
 
     @Test

@@ -65,7 +65,8 @@ class AnimationWindowTest {
             }
             int now = Math.round(AnimationView.timelineX(image.getWidth(), t, 0, 3));
             assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), now,
-                    image.getHeight() - AnimationView.TIMELINE_FROM_BOTTOM + 8, 2, AnimationView.NOW_COLOUR));
+                    image.getHeight() - AnimationView.TIMELINE_FROM_BOTTOM + 8, 2, AnimationView.NOW_COLOUR,
+                    Pixels.TOLERANCE), "the current time on the timeline");
             assertTrue(Pixels.close(image.getRGB(x, y), colour, 30), "the animated disk's blended colour: "
                     + Integer.toHexString(image.getRGB(x, y)) + ", expected " + Integer.toHexString(colour));
         }

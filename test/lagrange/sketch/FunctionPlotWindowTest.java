@@ -51,11 +51,14 @@ class FunctionPlotWindowTest {
                     new double[] {10, 100, 200, 400, 590}, new double[] {500, 300, 200, 400, 300}, column));
             assertTrue(Math.abs(moved - before) > 20, "the drag must move the curve where it is checked");
             assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), column, moved, 2,
-                    FunctionPlotView.RECURSIVE_COLOUR), "the red curve passes through the moved polynomial");
+                    FunctionPlotView.RECURSIVE_COLOUR, Pixels.TOLERANCE),
+                    "the red curve passes through the moved polynomial");
             assertFalse(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), column, before, 2,
-                    FunctionPlotView.RECURSIVE_COLOUR), "the curve left where it was before the drag");
+                    FunctionPlotView.RECURSIVE_COLOUR, Pixels.TOLERANCE), "the curve left where it was before the drag");
             assertTrue(Pixels.close(image.getRGB(260 + 6, 250), 0xFFFFFFFF, Pixels.TOLERANCE),
                     "a white disk stands at the moved constraint");
+            assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), 260, 240, 1, 0xFF000000,
+                    Pixels.TOLERANCE), "with its black rim");
         }
     }
 }

@@ -22,10 +22,7 @@ class HeaderTest {
 
     /** The header over an empty Part A, as the window draws it. */
     private static PGraphics draw(Header header) {
-        PGraphicsJava2D g = new PGraphicsJava2D();
-        g.setParent(Offscreen.APPLET);
-        g.setPrimary(false);
-        g.setSize(Sketch.SIZE, Sketch.SIZE);
+        PGraphicsJava2D g = Offscreen.canvas();
         g.beginDraw();
         g.background(255);
         header.draw(g, 0, 3, new FunctionPlotView(new FunctionPlot(Sketch.SIZE, Sketch.SIZE), Offscreen.FONTS), "");
@@ -72,10 +69,7 @@ class HeaderTest {
     @Test
     void theFreeAreaLeavesTheBandsAndTheMessageLineClear() {
         lagrange.Area free = Header.freeArea(Sketch.SIZE, Sketch.SIZE, 10);
-        PGraphics g = new PGraphicsJava2D();
-        g.setParent(Offscreen.APPLET);
-        g.setPrimary(false);
-        g.setSize(Sketch.SIZE, Sketch.SIZE);
+        PGraphics g = Offscreen.canvas();
         g.beginDraw();
         g.background(0);
         FunctionPlot plot = new FunctionPlot(Sketch.SIZE, Sketch.SIZE);
@@ -90,6 +84,42 @@ class HeaderTest {
             assertEquals(0xFF000000, Offscreen.pixel(g, x, (int) free.bottom() + 9), "bottom at x = " + x);
         }
         assertTrue(Offscreen.pixel(g, 300, (int) free.top() - 11) != 0xFF000000, "the header band ends there");
+    }
+
+    @Test
+    void aModesMessageAndTheSketchsNoticeAreDrawnAboveTheHelp() {
+        FunctionPlot plot = new FunctionPlot(Sketch.SIZE, Sketch.SIZE);
+        PGraphicsJava2D g = Offscreen.canvas();
+        for (String notice : new String[] {"", "snapped pictures/P000.jpg and P000.json"}) {
+            g.beginDraw();
+            g.background(255);
+            header().draw(g, 0, 3, new FunctionPlotView(plot, Offscreen.FONTS), notice);
+            g.endDraw();
+            g.loadPixels();
+            assertEquals(notice.isEmpty() ? 0 : 1, rowsWithMessageColour(g, 520, 554), "one line for the notice");
+        }
+        plot.key('9', 0, 0);
+        g.beginDraw();
+        g.background(255);
+        header().draw(g, 0, 3, new FunctionPlotView(plot, Offscreen.FONTS), "snapped pictures/P000.jpg");
+        g.endDraw();
+        g.loadPixels();
+        assertEquals(2, rowsWithMessageColour(g, 500, 554), "the mode's message and the notice, a line each");
+    }
+
+    /** How many separate runs of rows between top and bottom hold text of the message colour. */
+    private static int rowsWithMessageColour(PGraphics g, int top, int bottom) {
+        int runs = 0;
+        boolean inRun = false;
+        for (int y = top; y < bottom; y++) {
+            boolean found = false;
+            for (int x = 10; x < 400 && !found; x++) {
+                found = Pixels.close(Offscreen.pixel(g, x, y), Header.MESSAGE_COLOUR, 40);
+            }
+            runs += found && !inRun ? 1 : 0;
+            inRun = found;
+        }
+        return runs;
     }
 
     @Test

@@ -30,12 +30,18 @@ final class Offscreen {
         return applet;
     }
 
-    /** The view drawn on white, as the window draws it before the header; pixels loaded. */
-    static PGraphics render(View view) {
+    /** An offscreen canvas of the window's size, not yet begun. */
+    static PGraphicsJava2D canvas() {
         PGraphicsJava2D g = new PGraphicsJava2D();
         g.setParent(APPLET);
         g.setPrimary(false);
         g.setSize(Sketch.SIZE, Sketch.SIZE);
+        return g;
+    }
+
+    /** The view drawn on white, as the window draws it before the header; pixels loaded. */
+    static PGraphics render(View view) {
+        PGraphicsJava2D g = canvas();
         g.beginDraw();
         g.background(255);
         view.draw(g);
@@ -49,6 +55,7 @@ final class Offscreen {
     }
 
     static boolean near(PGraphics g, int x, int y, int radius, int colour) {
-        return Pixels.near((px, py) -> pixel(g, px, py), g.width, g.height, x, y, radius, colour);
+        return Pixels.near((px, py) -> pixel(g, px, py), g.width, g.height, x, y, radius, colour,
+                Pixels.LOSSLESS_TOLERANCE);
     }
 }

@@ -7,6 +7,8 @@ final class Pixels {
 
     /** JPEG at Processing's quality and anti-aliased edges move a channel by up to this much. */
     static final int TOLERANCE = 60;
+    /** Offscreen renders lose nothing: only a line's anti-aliased edge strays, by this much. */
+    static final int LOSSLESS_TOLERANCE = 16;
 
     private Pixels() {
     }
@@ -20,14 +22,15 @@ final class Pixels {
         return true;
     }
 
-    /** Whether some pixel within {@code radius} of (x, y) has about the expected colour. */
-    static boolean near(IntBinaryOperator pixelAt, int width, int height, int x, int y, int radius, int expected) {
+    /** Whether some pixel within {@code radius} of (x, y) has the expected colour, to {@code tolerance}. */
+    static boolean near(IntBinaryOperator pixelAt, int width, int height, int x, int y, int radius, int expected,
+            int tolerance) {
         for (int dy = -radius; dy <= radius; dy++) {
             for (int dx = -radius; dx <= radius; dx++) {
                 int px = x + dx;
                 int py = y + dy;
                 if (px >= 0 && py >= 0 && px < width && py < height
-                        && close(pixelAt.applyAsInt(px, py), expected, TOLERANCE)) {
+                        && close(pixelAt.applyAsInt(px, py), expected, tolerance)) {
                     return true;
                 }
             }

@@ -43,7 +43,7 @@ class SubdivisionCurveWindowTest {
                 int x = (int) Math.round(refined[k][0]);
                 int y = (int) Math.round(refined[k][1]);
                 assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), x, y, 2,
-                        SubdivisionCurveView.CURVE_COLOUR), "curve at refined point " + k);
+                        SubdivisionCurveView.CURVE_COLOUR, Pixels.TOLERANCE), "curve at refined point " + k);
                 checked++;
             }
             assertEquals(CLICKS.length - 1, checked);
