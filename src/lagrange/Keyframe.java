@@ -91,7 +91,7 @@ public record Keyframe(double time, double x, double y, double radius,
     }
 
     /** x, y, radius, red, green, blue, angle: a fresh array, in the order of {@link Attribute}. */
-    public double[] attributes() {
+    double[] attributes() {
         return new double[] {x, y, radius, red, green, blue, angle};
     }
 

@@ -27,7 +27,7 @@ public final class KeyframeStyle {
     }
 
     /** How many colours the palette has. */
-    public static int paletteSize() {
+    static int paletteSize() {
         return PALETTE.length;
     }
 

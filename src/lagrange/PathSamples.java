@@ -63,17 +63,17 @@ public final class PathSamples {
     }
 
     /** A copy of the sample times. */
-    public double[] times() {
+    double[] times() {
         return times.clone();
     }
 
     /** A copy of the xs. */
-    public double[] xs() {
+    double[] xs() {
         return xs.clone();
     }
 
     /** A copy of the ys. */
-    public double[] ys() {
+    double[] ys() {
         return ys.clone();
     }
 }

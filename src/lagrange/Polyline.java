@@ -10,21 +10,19 @@ public final class Polyline {
     }
 
     /**
-     * Writes into {@code xs} and {@code ys} the vertices of {@code points} (each at least 2-D;
-     * x and y are its first two coordinates) that a drawing needs: the first and the last, every
+     * Writes into {@code kept}, in order, the indices of the points of {@code points} (each at
+     * least 2-D; x and y are its first two coordinates) that a drawing needs: the first and the last, every
      * {@code keepEvery}-th (the points a user placed), and wherever the vertices left out would
      * stray more than {@code tolerance} from the chord that replaces them. A chord replaces at most
      * {@code maxRun} steps, which bounds the cost to O(m maxRun) for m points. Returns how many
-     * vertices were written.
+     * indices were written.
      *
-     * @throws IllegalArgumentException if the output arrays are shorter than {@code points}, or
+     * @throws IllegalArgumentException if {@code kept} is shorter than {@code points}, or
      *     keepEvery, tolerance or maxRun is not positive
      */
-    public static int simplify(double[][] points, int keepEvery, double tolerance, int maxRun,
-            float[] xs, float[] ys) {
-        if (xs.length < points.length || ys.length < points.length) {
-            throw new IllegalArgumentException("room for " + Math.min(xs.length, ys.length)
-                    + " vertices, not for " + points.length);
+    public static int simplify(double[][] points, int keepEvery, double tolerance, int maxRun, int[] kept) {
+        if (kept.length < points.length) {
+            throw new IllegalArgumentException("room for " + kept.length + " indices, not for " + points.length);
         }
         if (keepEvery < 1 || !(tolerance > 0) || maxRun < 1) {
             throw new IllegalArgumentException("keepEvery " + keepEvery + ", tolerance " + tolerance
@@ -33,15 +31,16 @@ public final class Polyline {
         if (points.length == 0) {
             return 0;
         }
-        int count = emit(points[0], xs, ys, 0);
+        kept[0] = 0;
+        int count = 1;
         int anchor = 0;
         for (int k = 1; k < points.length; k++) {
             if (k - anchor > 1 && (k - anchor > maxRun || strays(points, anchor, k, tolerance))) {
-                count = emit(points[k - 1], xs, ys, count);
+                kept[count++] = k - 1;
                 anchor = k - 1;
             }
             if (k % keepEvery == 0 || k == points.length - 1) {
-                count = emit(points[k], xs, ys, count);
+                kept[count++] = k;
                 anchor = k;
             }
         }
@@ -68,11 +67,5 @@ public final class Polyline {
             }
         }
         return false;
-    }
-
-    private static int emit(double[] point, float[] xs, float[] ys, int count) {
-        xs[count] = (float) point[0];
-        ys[count] = (float) point[1];
-        return count + 1;
     }
 }

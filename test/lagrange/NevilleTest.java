@@ -146,16 +146,26 @@ class NevilleTest {
     }
 
     @Test
-    void weightsAndLerpRefuseBadInput() {
-        assertThrows(IllegalArgumentException.class, () -> Neville.weights(new double[0], 0));
-        assertThrows(IllegalArgumentException.class, () -> Neville.weights(new double[] {1, 1}, 0));
-        assertThrows(IllegalArgumentException.class, () -> Neville.weights(null, 0));
-        assertThrows(IllegalArgumentException.class, () -> Neville.lerp(0, 1, 2, 1, 3));
-        assertThrows(IllegalArgumentException.class, () -> Neville.lerp(Double.NaN, 0, 2, 1, 3));
-        assertThrows(IllegalArgumentException.class, () -> Neville.recursive(null, new double[] {1}, 0));
-        assertThrows(IllegalArgumentException.class, () -> Neville.iterative(new double[] {1}, null, 0));
-        assertThrows(IllegalArgumentException.class, () -> Neville.sample(Method.ITERATIVE,
+    void weightsLerpAndSampleRefuseBadInputNamingIt() {
+        assertMessage("empty", () -> Neville.weights(new double[0], 0));
+        assertMessage("ts[0] and ts[1] are equal", () -> Neville.weights(new double[] {1, 1}, 0));
+        assertMessage("ts (the nodes) is null", () -> Neville.weights(null, 0));
+        assertMessage("t0 and t1 are equal", () -> Neville.lerp(0, 1, 2, 1, 3));
+        assertMessage("t is NaN", () -> Neville.lerp(Double.NaN, 0, 2, 1, 3));
+        assertMessage("p1 is Infinity", () -> Neville.lerp(0, 0, 2, 1, Double.POSITIVE_INFINITY));
+        assertMessage("ts (the nodes) is null", () -> Neville.recursive(null, new double[] {1}, 0));
+        assertMessage("ps (the values) is null", () -> Neville.iterative(new double[] {1}, null, 0));
+        assertMessage("out has 2 places for 3 samples", () -> Neville.sample(Method.ITERATIVE,
                 new double[] {1, 2}, new double[] {1, 2}, new double[3], new double[2]));
+        assertMessage("at[1] is NaN", () -> Neville.sample(Method.ITERATIVE,
+                new double[] {1, 2}, new double[] {1, 2}, new double[] {0, Double.NaN}, new double[2]));
+        assertMessage("out is null", () -> Neville.sample(Method.ITERATIVE,
+                new double[] {1, 2}, new double[] {1, 2}, new double[1], null));
+    }
+
+    private static void assertMessage(String expected, Runnable call) {
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, call::run);
+        assertTrue(e.getMessage().contains(expected), e.getMessage());
     }
 
     static double[] numbers(String spaced) {

@@ -1,5 +1,6 @@
 package lagrange;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -23,25 +24,18 @@ class PolylineTest {
     @ParameterizedTest(name = "{0} points, runs of at most {1}")
     @CsvSource({"100, 16", "100, 1000", "17, 16", "2, 4"})
     void aStraightLineKeepsOnlyItsEndsAndOneVertexPerRun(int m, int maxRun) {
-        float[] xs = new float[m];
-        float[] ys = new float[m];
-        int count = Polyline.simplify(line(m), m, TOLERANCE, maxRun, xs, ys);
+        int[] kept = new int[m];
+        int count = Polyline.simplify(line(m), m, TOLERANCE, maxRun, kept);
         assertEquals(1 + (int) Math.ceil((m - 1) / (double) maxRun), count);
-        assertEquals(10, xs[0]);
-        assertEquals(10 + 2 * (m - 1), xs[count - 1]);
+        assertEquals(0, kept[0]);
+        assertEquals(m - 1, kept[count - 1]);
     }
 
     @Test
     void thePointsAUserPlacedAreAlwaysKeptExactly() {
-        double[][] points = line(33);
-        float[] xs = new float[33];
-        float[] ys = new float[33];
-        int count = Polyline.simplify(points, 8, TOLERANCE, 1000, xs, ys);
-        assertEquals(5, count, "0, 8, 16, 24, 32");
-        for (int i = 0; i < count; i++) {
-            assertEquals(points[8 * i][0], xs[i]);
-            assertEquals(points[8 * i][1], ys[i]);
-        }
+        int[] kept = new int[33];
+        int count = Polyline.simplify(line(33), 8, TOLERANCE, 1000, kept);
+        assertArrayEquals(new int[] {0, 8, 16, 24, 32}, java.util.Arrays.copyOf(kept, count));
     }
 
     @ParameterizedTest(name = "radius {0}")
@@ -53,17 +47,17 @@ class PolylineTest {
             double a = 2 * Math.PI * k / (m - 1);
             points[k] = new double[] {300 + radius * Math.cos(a), 300 + radius * Math.sin(a)};
         }
-        float[] xs = new float[m];
-        float[] ys = new float[m];
-        int count = Polyline.simplify(points, m - 1, TOLERANCE, 64, xs, ys);
+        int[] kept = new int[m];
+        int count = Polyline.simplify(points, m - 1, TOLERANCE, 64, kept);
         assertTrue(count < m / 4, "a circle needs far fewer vertices: " + count);
-        for (double[] p : points) {
-            double nearest = Double.MAX_VALUE;
-            for (int i = 1; i < count; i++) {
-                nearest = Math.min(nearest, toSegment(p, xs[i - 1], ys[i - 1], xs[i], ys[i]));
+        // each left-out point lies within the tolerance of the chord that replaces it
+        for (int i = 1; i < count; i++) {
+            double[] a = points[kept[i - 1]];
+            double[] b = points[kept[i]];
+            for (int j = kept[i - 1] + 1; j < kept[i]; j++) {
+                double distance = toSegment(points[j], a[0], a[1], b[0], b[1]);
+                assertTrue(distance <= TOLERANCE, "point " + j + " strays " + distance);
             }
-            // float vertices round by at most 3e-5 pixel here
-            assertTrue(nearest <= TOLERANCE + 1e-4, "a point strays " + nearest);
         }
     }
 
@@ -77,21 +71,18 @@ class PolylineTest {
     @Test
     void aSharpTurnIsKept() {
         double[][] points = {{0, 0}, {10, 0}, {20, 0}, {20, 10}, {20, 20}};
-        float[] xs = new float[5];
-        float[] ys = new float[5];
-        int count = Polyline.simplify(points, 100, TOLERANCE, 100, xs, ys);
-        assertEquals(3, count);
-        assertEquals(20, xs[1]);
-        assertEquals(0, ys[1]);
+        int[] kept = new int[5];
+        assertEquals(3, Polyline.simplify(points, 100, TOLERANCE, 100, kept));
+        assertArrayEquals(new int[] {0, 2, 4}, java.util.Arrays.copyOf(kept, 3), "the corner (20, 0) stays");
     }
 
     @Test
     void badArgumentsAreRefused() {
-        float[] room = new float[5];
-        assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(6), 1, TOLERANCE, 4, room, room));
-        assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(5), 0, TOLERANCE, 4, room, room));
-        assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(5), 1, 0, 4, room, room));
-        assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(5), 1, TOLERANCE, 0, room, room));
-        assertEquals(0, Polyline.simplify(new double[0][], 1, TOLERANCE, 4, room, room));
+        int[] room = new int[5];
+        assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(6), 1, TOLERANCE, 4, room));
+        assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(5), 0, TOLERANCE, 4, room));
+        assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(5), 1, 0, 4, room));
+        assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(5), 1, TOLERANCE, 0, room));
+        assertEquals(0, Polyline.simplify(new double[0][], 1, TOLERANCE, 4, room));
     }
 }

@@ -19,7 +19,7 @@ import processing.data.JSONObject;
 final class AnimationView implements View {
 
     static final int PATH_COLOUR = 0xFFC8C8D8;
-    static final int SELECTED_COLOUR = FunctionPlotView.SELECTED_COLOUR;
+    static final int SELECTED_COLOUR = NumberedDisk.SELECTED_COLOUR;
     static final int NOW_COLOUR = 0xFFD02020;
     /** How opaque a keyframe's disk is, so that the animated disk stands out over them. */
     private static final int KEYFRAME_ALPHA = 90;
@@ -58,10 +58,7 @@ final class AnimationView implements View {
         for (int i = 0; i < keyframes.size(); i++) {
             Keyframe k = keyframes.get(i);
             if (i == animation.selected()) {
-                g.noFill();
-                g.stroke(SELECTED_COLOUR);
-                g.strokeWeight(3);
-                g.ellipse((float) k.x(), (float) k.y(), 2 * (float) k.radius() + 10, 2 * (float) k.radius() + 10);
+                NumberedDisk.ring(g, k.x(), k.y(), 2 * k.radius());
             }
             disk(g, k, KEYFRAME_ALPHA, 1);
         }

@@ -12,7 +12,6 @@ final class FunctionPlotView implements View {
 
     static final int RECURSIVE_COLOUR = 0xFFE00000;
     static final int ITERATIVE_COLOUR = 0xFF00A000;
-    static final int SELECTED_COLOUR = 0xFF1060FF;
     private static final float CURVE_WEIGHT = 2.5f;
 
     private final FunctionPlot plot;
@@ -73,11 +72,7 @@ final class FunctionPlotView implements View {
         g.textFont(fonts.text);
         for (int i = 0; i < plot.n(); i++) {
             if (i == plot.selected()) {
-                g.noFill();
-                g.stroke(SELECTED_COLOUR);
-                g.strokeWeight(3);
-                float ring = NumberedDisk.DIAMETER + 10;
-                g.ellipse((float) plot.t(i), (float) plot.y(i), ring, ring);
+                NumberedDisk.ring(g, plot.t(i), plot.y(i), NumberedDisk.DIAMETER);
             }
             NumberedDisk.draw(g, plot.t(i), plot.y(i), i);
         }

@@ -39,7 +39,7 @@ final class Snapshots {
         if (!data.save(json, null)) {
             return "snapped " + picture.getName() + ", but " + json.getName() + " was not written";
         }
-        return "snapped pictures/" + picture.getName() + " and " + json.getName();
+        return "snapped " + folder.getName() + "/" + picture.getName() + " and " + json.getName();
     }
 
     private File picture(int number) {

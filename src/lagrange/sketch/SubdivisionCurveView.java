@@ -21,10 +21,9 @@ final class SubdivisionCurveView implements View {
 
     private final SubdivisionCurve curve;
     private final Fonts fonts;
-    /** The refined curve whose drawn vertices xs, ys (the first {@code vertices}) hold. */
+    /** The refined curve whose points the first {@code vertices} of {@code kept} index. */
     private double[][] drawnCurve;
-    private float[] xs = new float[0];
-    private float[] ys = new float[0];
+    private int[] kept = new int[0];
     private int vertices;
 
     SubdivisionCurveView(SubdivisionCurve curve, Fonts fonts) {
@@ -64,18 +63,18 @@ final class SubdivisionCurveView implements View {
     private void drawCurve(PGraphics g, double[][] refined) {
         if (refined != drawnCurve) {
             drawnCurve = refined;
-            if (xs.length < refined.length) {
-                xs = new float[refined.length];
-                ys = new float[refined.length];
+            if (kept.length < refined.length) {
+                kept = new int[refined.length];
             }
-            vertices = Polyline.simplify(refined, 1 << curve.levels(), TOLERANCE, MAX_RUN, xs, ys);
+            vertices = Polyline.simplify(refined, 1 << curve.levels(), TOLERANCE, MAX_RUN, kept);
         }
         g.noFill();
         g.stroke(CURVE_COLOUR);
         g.strokeWeight(CURVE_WEIGHT);
         g.beginShape();
         for (int k = 0; k < vertices; k++) {
-            g.vertex(xs[k], ys[k]);
+            double[] p = refined[kept[k]];
+            g.vertex((float) p[0], (float) p[1]);
         }
         g.endShape();
     }

@@ -55,8 +55,8 @@ class FunctionPlotViewTest {
         FunctionPlot plot = new FunctionPlot(Sketch.SIZE, Sketch.SIZE);
         plot.key('2', 0, 0);
         PGraphics g = Offscreen.render(new FunctionPlotView(plot, Offscreen.FONTS));
-        assertTrue(Offscreen.near(g, 200, 200 - 15, 1, FunctionPlotView.SELECTED_COLOUR));
-        assertFalse(Offscreen.near(g, 400, 400 - 15, 2, FunctionPlotView.SELECTED_COLOUR));
+        assertTrue(Offscreen.near(g, 200, 200 - 15, 1, NumberedDisk.SELECTED_COLOUR));
+        assertFalse(Offscreen.near(g, 400, 400 - 15, 2, NumberedDisk.SELECTED_COLOUR));
     }
 
     @Test

@@ -38,11 +38,12 @@ class SnapshotsTest {
     @Test
     void anEarlierSnapIsNeverOverwritten() throws Exception {
         byte[] earlier = {42};
-        Files.write(folder.resolve("P006.json"), earlier);
-        Files.write(folder.resolve("P002.jpg"), earlier);
-        assertEquals("snapped pictures/P007.jpg and P007.json", new Snapshots(folder.toFile()).snap(frame, data));
-        assertArrayEquals(earlier, Files.readAllBytes(folder.resolve("P006.json")));
-        assertArrayEquals(earlier, Files.readAllBytes(folder.resolve("P002.jpg")));
+        Path pictures = Files.createDirectories(folder.resolve("pictures"));
+        Files.write(pictures.resolve("P006.json"), earlier);
+        Files.write(pictures.resolve("P002.jpg"), earlier);
+        assertEquals("snapped pictures/P007.jpg and P007.json", new Snapshots(pictures.toFile()).snap(frame, data));
+        assertArrayEquals(earlier, Files.readAllBytes(pictures.resolve("P006.json")));
+        assertArrayEquals(earlier, Files.readAllBytes(pictures.resolve("P002.jpg")));
     }
 
     @Test
