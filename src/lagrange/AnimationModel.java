@@ -95,7 +95,7 @@ public final class AnimationModel implements Mode {
     @Override
     public void key(char key, double mouseX, double mouseY) {
         switch (key) {
-            case ' ' -> act(playback::toggle);
+            case ' ' -> act(this::playOrPause);
             case 'g' -> act(this::toggleScheme);
             case '+', '=' -> edit(() -> track.resize(selected, RADIUS_STEP));
             case '-' -> edit(() -> track.resize(selected, -RADIUS_STEP));
@@ -201,6 +201,14 @@ public final class AnimationModel implements Mode {
     private static String done(Runnable change) {
         change.run();
         return "";
+    }
+
+    private void playOrPause() {
+        if (track.size() == 0 && !playback.isPlaying()) {
+            refusal = "nothing to play yet: click to add keyframes";
+            return;
+        }
+        playback.toggle();
     }
 
     private void toggleScheme() {

@@ -25,6 +25,11 @@ public record Area(double left, double top, double right, double bottom) {
         return new Area(0, 0, width - 1, height - 1);
     }
 
+    /** Whether (x, y) lies inside the area grown by {@code slack} on every side. */
+    public boolean contains(double x, double y, double slack) {
+        return x >= left - slack && x <= right + slack && y >= top - slack && y <= bottom + slack;
+    }
+
     public double clampX(double x) {
         return Math.max(left, Math.min(x, right));
     }

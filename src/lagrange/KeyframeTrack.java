@@ -67,6 +67,9 @@ public final class KeyframeTrack {
         if (keyframes.size() == MAX_KEYFRAMES) {
             return "at most " + MAX_KEYFRAMES + " keyframes: BACKSPACE deletes the selected one";
         }
+        if (!area.contains(x, y, KeyframeStyle.DEFAULT_RADIUS)) {
+            return "click in the drawing area, not on the text or the timeline, to add a keyframe";
+        }
         double time = keyframes.isEmpty() ? 0 : onGrid(keyframes.get(keyframes.size() - 1).time() + KEYFRAME_SPACING);
         keyframes.add(KeyframeStyle.newKeyframe(keyframes.size(), time, area.clampX(x), area.clampY(y)));
         return "";

@@ -15,6 +15,8 @@ public final class SubdivisionCurve implements Mode {
     public static final double GRAB_RADIUS = 10;
     private static final char BACKSPACE = '\b';
     private static final char DELETE = 127;
+    /** Said when a click lands on the window's text, where no point may go. */
+    static final String OUTSIDE = "click in the drawing area, not on the text, to add a point";
 
     private final Area area;
     private final List<double[]> points = new ArrayList<>();
@@ -54,7 +56,9 @@ public final class SubdivisionCurve implements Mode {
     public void press(double x, double y) {
         notice = "";
         grabbed = pointAt(x, y);
-        if (grabbed < 0) {
+        if (grabbed < 0 && !area.contains(x, y, GRAB_RADIUS)) {
+            notice = OUTSIDE;
+        } else if (grabbed < 0) {
             points.add(new double[] {area.clampX(x), area.clampY(y)});
             grabbed = points.size() - 1;
             stale = true;

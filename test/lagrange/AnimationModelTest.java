@@ -49,6 +49,8 @@ class AnimationModelTest {
         assertEquals(0, model.time());
         assertEquals(Scheme.GLOBAL, model.scheme());
         model.key(' ', MOUSE, MOUSE);
+        assertTrue(model.message().contains("nothing to play yet"), model.message());
+        assertFalse(model.isPlaying(), "no keyframes: nothing plays, and nothing starts on the first click");
         model.advance(0.5);
         assertEquals(0, model.time());
         assertTrue(model.help().lines().count() <= 2, model.help());

@@ -26,8 +26,10 @@ class KeyframeTrackTest {
     void addsKeyframesOneSecondApartInsideTheWindow() {
         KeyframeTrack track = threeKeyframes();
         assertEquals(List.of(0.0, 1.0, 2.0), times(track));
-        track.add(-40, 700);
-        assertEquals(0, track.get(3).x());
+        assertTrue(track.add(-40, 700).contains("click in the drawing area"), "far outside: refused");
+        assertEquals(3, track.size());
+        assertEquals("", track.add(-15, 610));
+        assertEquals(0, track.get(3).x(), "just outside: pulled in");
         assertEquals(599, track.get(3).y());
         assertEquals(KeyframeStyle.newKeyframe(1, 1, 300, 300), track.get(1));
     }

@@ -55,11 +55,15 @@ class SubdivisionCurveTest {
         SubdivisionCurve inArea = new SubdivisionCurve(new Area(10, 94, 590, 524));
         inArea.press(300, 20);
         inArea.release();
-        inArea.press(5, 590);
+        assertEquals(0, inArea.size(), "a click on the header's text adds nothing");
+        assertEquals(SubdivisionCurve.OUTSIDE, inArea.message());
+        inArea.press(300, 88);
+        inArea.release();
+        inArea.press(5, 520);
         inArea.drag(-100, 700);
-        assertEquals(94, inArea.y(0), "a click under the header lands just below it");
+        assertEquals(94, inArea.y(0), "a click just above the area lands on its edge");
         assertEquals(10, inArea.x(1));
-        assertEquals(524, inArea.y(1));
+        assertEquals(524, inArea.y(1), "a drag stops at the area's edge");
     }
 
     @Test

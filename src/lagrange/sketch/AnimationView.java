@@ -24,18 +24,25 @@ final class AnimationView implements View {
     /** How opaque a keyframe's disk is, so that the animated disk stands out over them. */
     private static final int KEYFRAME_ALPHA = 90;
     static final int TIMELINE_MARGIN = 40;
-    /** Above the message line and the help band. */
-    static final int TIMELINE_FROM_BOTTOM = 92;
+    /** Above the message lines (two at most) and the help band. */
+    static final int TIMELINE_FROM_BOTTOM = 112;
+    /** Pixels between two tick numbers for both to be written; closer ones write only the first. */
+    private static final float LABEL_GAP = 14;
 
     /** A keyframe's centre stays this far from the free area's edges and the timeline. */
     private static final double KEYFRAME_MARGIN = 25;
 
     private final AnimationModel animation;
     private final Fonts fonts;
+    private final int width;
+    private final int height;
 
-    AnimationView(AnimationModel animation, Fonts fonts) {
+    /** The animation drawn in a window of width x height pixels. */
+    AnimationView(AnimationModel animation, Fonts fonts, int width, int height) {
         this.animation = animation;
         this.fonts = fonts;
+        this.width = width;
+        this.height = height;
     }
 
     /** Where keyframes' centres stay: inside the header's free area and above the timeline. */
@@ -99,6 +106,10 @@ final class AnimationView implements View {
             return;
         }
         float y = g.height - TIMELINE_FROM_BOTTOM;
+        // on a light band of its own, so that no disk or path behind it hides a number
+        g.noStroke();
+        g.fill(255, 210);
+        g.rect(0, y - 24, g.width, 52);
         g.stroke(0);
         g.strokeWeight(1);
         g.line(TIMELINE_MARGIN, y, g.width - TIMELINE_MARGIN, y);
@@ -110,13 +121,17 @@ final class AnimationView implements View {
         g.text(String.format(java.util.Locale.ROOT, "%.1f s", animation.lastTime()), g.width - TIMELINE_MARGIN + 6, y);
         // keyframe numbers above their ticks, as on the disks; the current time below the line
         g.textAlign(PConstants.CENTER, PConstants.BOTTOM);
+        float lastLabel = Float.NEGATIVE_INFINITY;
         for (int i = 0; i < keyframes.size(); i++) {
             float x = timelineX(g, keyframes.get(i).time());
             g.stroke(i == animation.selected() ? SELECTED_COLOUR : 0);
             g.strokeWeight(i == animation.selected() ? 3 : 1.5f);
             g.line(x, y - 6, x, y + 6);
-            g.fill(0);
-            g.text(i, x, y - 7);
+            if (x - lastLabel >= LABEL_GAP) {
+                g.fill(0);
+                g.text(i, x, y - 7);
+                lastLabel = x;
+            }
         }
         float now = timelineX(g, animation.time());
         g.stroke(NOW_COLOUR);
@@ -152,7 +167,10 @@ final class AnimationView implements View {
         String scheme = animation.scheme() == KeyframeBlend.Scheme.GLOBAL
                 ? "global: the polynomial through all " + count + (count == 1 ? " keyframe" : " keyframes")
                 : "local: the polynomial through the " + used + (used == 1 ? " keyframe" : " keyframes") + " around t";
-        return scheme + "   t = " + seconds(animation.time()) + "   " + (animation.isPlaying() ? "playing" : "paused");
+        String offWindow = animation.pose().map(p -> p.x() < 0 || p.x() >= width || p.y() < 0 || p.y() >= height)
+                .orElse(false) ? "   (the disk is off the window)" : "";
+        return scheme + "   t = " + seconds(animation.time()) + "   " + (animation.isPlaying() ? "playing" : "paused")
+                + offWindow;
     }
 
     @Override

@@ -43,7 +43,7 @@ public class Sketch extends PApplet {
         views = List.of(
                 new FunctionPlotView(new FunctionPlot(width, points), fonts),
                 new SubdivisionCurveView(new SubdivisionCurve(points), fonts),
-                new AnimationView(new AnimationModel(AnimationView.keyframeArea(width, height)), fonts));
+                new AnimationView(new AnimationModel(AnimationView.keyframeArea(width, height)), fonts, width, height));
     }
 
     private Mode mode() {

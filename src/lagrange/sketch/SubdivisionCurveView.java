@@ -81,8 +81,12 @@ final class SubdivisionCurveView implements View {
 
     @Override
     public String status() {
+        int onCurve = curve.refined().length;
+        // refine merges a point dragged exactly onto its neighbour: say so, or the count puzzles
+        int distinct = onCurve == 0 ? 0 : (onCurve - 1 >> curve.levels()) + 1;
+        String merged = distinct < curve.size() ? " (" + (curve.size() - distinct) + " on its neighbour, merged)" : "";
         return "subdivision level: " + curve.levels() + " of " + Subdivision.MAX_LEVELS
-                + "   " + curve.size() + " points, " + curve.refined().length + " on the curve";
+                + "   " + curve.size() + " points" + merged + ", " + onCurve + " on the curve";
     }
 
     @Override

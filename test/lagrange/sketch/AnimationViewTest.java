@@ -42,7 +42,7 @@ class AnimationViewTest {
         double blue = Neville.iterative(times, keys.stream().mapToDouble(Keyframe::blue).toArray(), 1.5);
         int colour = 0xFF000000 | channel(red) << 16 | channel(green) << 8 | channel(blue);
 
-        PGraphics g = Offscreen.render(new AnimationView(animation, Offscreen.FONTS));
+        PGraphics g = Offscreen.render(new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE));
         double angle = animation.pose().orElseThrow().angle();
         // a point inside the disk, across from its orientation mark
         int px = (int) Math.round(x - 8 * Math.cos(angle));
@@ -64,7 +64,7 @@ class AnimationViewTest {
     @Test
     void theTimelineMarksEachKeyframeAndTheCurrentTime() {
         AnimationModel animation = playedToOneAndAHalfSeconds();
-        PGraphics g = Offscreen.render(new AnimationView(animation, Offscreen.FONTS));
+        PGraphics g = Offscreen.render(new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE));
         int y = g.height - AnimationView.TIMELINE_FROM_BOTTOM;
         for (Keyframe k : animation.keyframes()) {
             int x = Math.round(AnimationView.timelineX(g.width, k.time(), 0, 3));
@@ -78,7 +78,7 @@ class AnimationViewTest {
     @Test
     void theFaintPathIsDrawnThroughTheKeyframesBlends() {
         AnimationModel animation = playedToOneAndAHalfSeconds();
-        PGraphics g = Offscreen.render(new AnimationView(animation, Offscreen.FONTS));
+        PGraphics g = Offscreen.render(new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE));
         List<Keyframe> keys = animation.keyframes();
         double[] times = keys.stream().mapToDouble(Keyframe::time).toArray();
         double[] xs = keys.stream().mapToDouble(Keyframe::x).toArray();
@@ -94,7 +94,7 @@ class AnimationViewTest {
     @Test
     void theSnapshotHoldsTheKeyframes() {
         AnimationModel animation = playedToOneAndAHalfSeconds();
-        JSONObject json = new AnimationView(animation, Offscreen.FONTS).snapshot();
+        JSONObject json = new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE).snapshot();
         assertEquals("animation", json.getString("mode"));
         assertEquals("global", json.getString("scheme"));
         assertEquals(1.5, json.getDouble("time"), 1e-12);

@@ -105,7 +105,7 @@ public class FrameBenchmark {
         }
         animationPress = new double[] {animation.keyframes().get(5).x(), animation.keyframes().get(5).y()};
         animation.press(animationPress[0], animationPress[1]);
-        animationView = new AnimationView(animation, fonts);
+        animationView = new AnimationView(animation, fonts, Sketch.SIZE, Sketch.SIZE);
     }
 
     private PGraphicsJava2D frame(View view, double[] press, int index) {

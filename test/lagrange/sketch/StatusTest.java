@@ -37,12 +37,16 @@ class StatusTest {
         curve.key('R', 0, 0);
         assertTrue(view.status().contains("subdivision level: 5 of 8"), view.status());
         assertTrue(view.status().contains("2 points, 33 on the curve"), view.status());
+        curve.press(300, 300);
+        curve.drag(100, 100);
+        curve.release();
+        assertTrue(view.status().contains("2 points (1 on its neighbour, merged), 1 on the curve"), view.status());
     }
 
     @Test
     void theAnimationShowsItsSchemeTimeAndPlayback() {
         AnimationModel animation = new AnimationModel(Sketch.SIZE, Sketch.SIZE);
-        AnimationView view = new AnimationView(animation, Offscreen.FONTS);
+        AnimationView view = new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE);
         assertTrue(view.status().startsWith("no keyframes yet"), view.status());
         for (int k = 0; k < 5; k++) {
             animation.press(100 + 80 * k, 200 + 40 * (k % 2));
@@ -55,5 +59,24 @@ class StatusTest {
         assertTrue(view.status().contains("t = 2.00 s   paused"), view.status());
         animation.key(' ', 0, 0);
         assertTrue(view.status().endsWith("playing"), view.status());
+    }
+
+    @Test
+    void theAnimationSaysWhenTheGlobalPolynomialTakesTheDiskOffTheWindow() {
+        AnimationModel animation = new AnimationModel(Sketch.SIZE, Sketch.SIZE);
+        AnimationView view = new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE);
+        // ten keyframes zigzagging: the polynomial through them swings far out between the last two
+        for (int k = 0; k < 10; k++) {
+            animation.press(30 + 60 * k, k % 2 == 0 ? 150 : 450);
+            animation.release();
+        }
+        animation.key(' ', 0, 0);
+        animation.advance(8.5);
+        animation.key(' ', 0, 0);
+        double y = animation.blend().poseAt(8.5).orElseThrow().y();
+        assertTrue(y < 0 || y >= Sketch.SIZE, "the case must leave the window: y = " + y);
+        assertTrue(view.status().endsWith("(the disk is off the window)"), view.status());
+        animation.key('g', 0, 0);
+        assertTrue(!view.status().contains("off the window"), view.status());
     }
 }
