@@ -24,8 +24,8 @@ public final class FunctionPlot implements Mode {
     private int selected = -1;
     private Method method = Method.RECURSIVE;
     private boolean dragging;
-    private double lastX;
-    private double lastY;
+    private double grabX;
+    private double grabY;
     private String notice = "";
 
     private final double[] columns;
@@ -76,20 +76,18 @@ public final class FunctionPlot implements Mode {
         notice = "";
         selected = nearest(x, y);
         dragging = true;
-        lastX = x;
-        lastY = y;
+        grabX = x - ts[selected];
+        grabY = y - ys[selected];
     }
 
     @Override
     public void drag(double x, double y) {
-        if (dragging && selected >= 0) {
-            // move by the mouse's step, so the point keeps where it was grabbed; never out of the area
-            ts[selected] = area.clampX(ts[selected] + x - lastX);
-            ys[selected] = area.clampY(ys[selected] + y - lastY);
+        if (dragging) {
+            // the grabbed spot of the point stays under the mouse; the point never leaves the area
+            ts[selected] = area.clampX(x - grabX);
+            ys[selected] = area.clampY(y - grabY);
             stale = true;
         }
-        lastX = x;
-        lastY = y;
     }
 
     @Override

@@ -22,8 +22,8 @@ public final class SubdivisionCurve implements Mode {
     private final List<double[]> points = new ArrayList<>();
     private int levels = DEFAULT_LEVELS;
     private int grabbed = -1;
-    private double lastX;
-    private double lastY;
+    private double grabX;
+    private double grabY;
     private String notice = "";
 
     private double[][] refined = new double[0][];
@@ -63,21 +63,21 @@ public final class SubdivisionCurve implements Mode {
             grabbed = points.size() - 1;
             stale = true;
         }
-        lastX = x;
-        lastY = y;
+        if (grabbed >= 0) {
+            grabX = x - points.get(grabbed)[0];
+            grabY = y - points.get(grabbed)[1];
+        }
     }
 
     @Override
     public void drag(double x, double y) {
         if (grabbed >= 0) {
             double[] p = points.get(grabbed);
-            // move by the mouse's step, so the point keeps where it was grabbed; never out of the area
-            p[0] = area.clampX(p[0] + x - lastX);
-            p[1] = area.clampY(p[1] + y - lastY);
+            // the grabbed spot of the point stays under the mouse; the point never leaves the area
+            p[0] = area.clampX(x - grabX);
+            p[1] = area.clampY(y - grabY);
             stale = true;
         }
-        lastX = x;
-        lastY = y;
     }
 
     @Override

@@ -84,6 +84,16 @@ class FunctionPlotTest {
     }
 
     @Test
+    void aPointPushedAgainstTheEdgeComesBackUnderTheMouse() {
+        plot.press(102, 303);
+        plot.drag(-400, 303);
+        assertEquals(0, plot.t(1));
+        plot.drag(102, 303);
+        assertEquals(100, plot.t(1), "the spot grabbed is under the mouse again");
+        assertEquals(300, plot.y(1));
+    }
+
+    @Test
     void aDragNeverTakesAConstraintOffTheWindow() {
         plot.press(10, 500);
         plot.drag(-500, 2000);

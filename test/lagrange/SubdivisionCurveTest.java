@@ -67,6 +67,17 @@ class SubdivisionCurveTest {
     }
 
     @Test
+    void aPointPushedAgainstTheEdgeComesBackUnderTheMouse() {
+        click(100, 100);
+        curve.press(104, 97);
+        curve.drag(104, -500);
+        assertEquals(0, curve.y(0));
+        curve.drag(104, 97);
+        assertEquals(100, curve.x(0));
+        assertEquals(100, curve.y(0), "the spot grabbed is under the mouse again");
+    }
+
+    @Test
     void spaceDeletesAllAndBackspaceTheLast() {
         click(100, 100);
         click(200, 100);
