@@ -82,7 +82,7 @@ public final class FunctionPlot implements Mode {
 
     @Override
     public void drag(double x, double y) {
-        if (dragging) {
+        if (dragging && selected >= 0) {
             // the grabbed spot of the point stays under the mouse; the point never leaves the area
             ts[selected] = area.clampX(x - grabX);
             ys[selected] = area.clampY(y - grabY);
@@ -123,6 +123,7 @@ public final class FunctionPlot implements Mode {
         n = Math.max(1, Math.min(wanted, count));
         if (selected >= n) {
             selected = -1;
+            dragging = false; // a hidden point is not dragged on: the drag ends with its point
         }
         stale = true;
     }
