@@ -178,5 +178,74 @@
         </plugins>
       </build>
     </profile>
+    <profile>
+      <!-- mvn -q -Pmutation verify: PIT mutates every class outside lagrange.sketch and runs the
+           tests that need no display against each mutant; the build fails below 90% killed
+           overall (PIT's own threshold) or below 80% in any one class (.ci/MutationThresholds.java
+           reads PIT's mutations.xml). Reports in target/pit-reports/. -->
+      <id>mutation</id>
+      <build>
+        <plugins>
+          <plugin>
+            <!-- the README's test command has run them already -->
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-surefire-plugin</artifactId>
+            <configuration><skip>true</skip></configuration>
+          </plugin>
+          <plugin>
+            <groupId>org.pitest</groupId>
+            <artifactId>pitest-maven</artifactId>
+            <version>1.30.2</version>
+            <dependencies>
+              <dependency>
+                <groupId>org.pitest</groupId>
+                <artifactId>pitest-junit5-plugin</artifactId>
+                <version>1.2.3</version>
+              </dependency>
+            </dependencies>
+            <configuration>
+              <targetClasses><param>lagrange.*</param></targetClasses>
+              <excludedClasses><param>lagrange.sketch.*</param></excludedClasses>
+              <targetTests><param>lagrange.*</param></targetTests>
+              <excludedTestClasses>
+                <param>lagrange.sketch.*</param>
+                <param>lagrange.bench.*</param>
+              </excludedTestClasses>
+              <mutators><mutator>DEFAULTS</mutator></mutators>
+              <mutationThreshold>90</mutationThreshold>
+              <threads>2</threads>
+              <timestampedReports>false</timestampedReports>
+              <outputFormats><param>XML</param><param>HTML</param></outputFormats>
+            </configuration>
+            <executions>
+              <execution>
+                <id>pit</id>
+                <phase>verify</phase>
+                <goals><goal>mutationCoverage</goal></goals>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>every-class-at-least-80</id>
+                <phase>verify</phase>
+                <goals><goal>exec</goal></goals>
+                <configuration>
+                  <executable>java</executable>
+                  <arguments>
+                    <argument>${project.basedir}/.ci/MutationThresholds.java</argument>
+                    <argument>${project.build.directory}/pit-reports/mutations.xml</argument>
+                    <argument>80</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
   </profiles>
 </project>
