@@ -1,7 +1,7 @@
 package lagrange;
 
-/** The checks of {@link Neville}'s input, in one place, each message naming the problem and index. */
-final class Validation {
+/** The checks of the core's input, in one place, each message naming the problem and index; the models check their own numbers with {@link #requireFinite(double, String)}. */
+public final class Validation {
 
     private Validation() {
     }
@@ -50,7 +50,7 @@ final class Validation {
         }
     }
 
-    static void requireFinite(double x, String name) {
+    public static void requireFinite(double x, String name) {
         if (!Double.isFinite(x)) {
             throw new IllegalArgumentException(name + " is " + x + ": it must be a finite number");
         }

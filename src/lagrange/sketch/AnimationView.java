@@ -1,12 +1,12 @@
 package lagrange.sketch;
 
 import java.util.List;
-import lagrange.AnimationModel;
-import lagrange.Area;
-import lagrange.Keyframe;
-import lagrange.KeyframeBlend;
-import lagrange.Mode;
-import lagrange.PathSamples;
+import lagrange.animation.AnimationModel;
+import lagrange.animation.Keyframe;
+import lagrange.animation.KeyframeBlend;
+import lagrange.animation.PathSamples;
+import lagrange.mode.Area;
+import lagrange.mode.Mode;
 import processing.core.PConstants;
 import processing.core.PGraphics;
 import processing.data.JSONArray;

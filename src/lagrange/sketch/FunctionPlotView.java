@@ -1,8 +1,8 @@
 package lagrange.sketch;
 
-import lagrange.FunctionPlot;
-import lagrange.Mode;
 import lagrange.Neville.Method;
+import lagrange.mode.Mode;
+import lagrange.plot.FunctionPlot;
 import processing.core.PGraphics;
 import processing.data.JSONArray;
 import processing.data.JSONObject;

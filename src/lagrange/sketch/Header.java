@@ -1,8 +1,9 @@
 package lagrange.sketch;
 
 import java.io.File;
-import lagrange.Area;
-import lagrange.Mode;
+import lagrange.Neville;
+import lagrange.mode.Area;
+import lagrange.mode.Mode;
 import processing.core.PApplet;
 import processing.core.PConstants;
 import processing.core.PGraphics;

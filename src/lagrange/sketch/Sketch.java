@@ -1,11 +1,11 @@
 package lagrange.sketch;
 
 import java.util.List;
-import lagrange.AnimationModel;
-import lagrange.Area;
-import lagrange.FunctionPlot;
-import lagrange.Mode;
-import lagrange.SubdivisionCurve;
+import lagrange.animation.AnimationModel;
+import lagrange.curve.SubdivisionCurve;
+import lagrange.mode.Area;
+import lagrange.mode.Mode;
+import lagrange.plot.FunctionPlot;
 import processing.core.PApplet;
 
 /**

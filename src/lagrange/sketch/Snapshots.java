@@ -1,7 +1,7 @@
 package lagrange.sketch;
 
 import java.io.File;
-import lagrange.PictureNumbering;
+import lagrange.mode.PictureNumbering;
 import processing.core.PGraphics;
 import processing.data.JSONObject;
 

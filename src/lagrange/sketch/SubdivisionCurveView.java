@@ -1,9 +1,9 @@
 package lagrange.sketch;
 
-import lagrange.Mode;
-import lagrange.Polyline;
 import lagrange.Subdivision;
-import lagrange.SubdivisionCurve;
+import lagrange.curve.Polyline;
+import lagrange.curve.SubdivisionCurve;
+import lagrange.mode.Mode;
 import processing.core.PGraphics;
 import processing.data.JSONArray;
 import processing.data.JSONObject;

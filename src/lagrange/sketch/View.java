@@ -1,6 +1,6 @@
 package lagrange.sketch;
 
-import lagrange.Mode;
+import lagrange.mode.Mode;
 import processing.core.PGraphics;
 import processing.data.JSONObject;
 

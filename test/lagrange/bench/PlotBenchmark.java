@@ -2,8 +2,9 @@ package lagrange.bench;
 
 import java.util.concurrent.TimeUnit;
 import lagrange.Barycentric;
-import lagrange.Neville;
 import lagrange.Neville.Method;
+import lagrange.Neville;
+import lagrange.plot.FunctionPlot;
 import org.apache.commons.math3.analysis.polynomials.PolynomialFunctionLagrangeForm;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;

@@ -4,9 +4,9 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
-import lagrange.AnimationModel;
-import lagrange.Keyframe;
 import lagrange.Neville;
+import lagrange.animation.AnimationModel;
+import lagrange.animation.Keyframe;
 import org.junit.jupiter.api.Test;
 import processing.core.PGraphics;
 import processing.data.JSONObject;

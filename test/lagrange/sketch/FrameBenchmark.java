@@ -1,14 +1,14 @@
 package lagrange.sketch;
 
 import java.util.concurrent.TimeUnit;
-import lagrange.AnimationModel;
-import lagrange.FunctionPlot;
-import lagrange.KeyframeBlend;
-import lagrange.KeyframeTrack;
 import lagrange.Neville.Method;
 import lagrange.Subdivision;
-import lagrange.SubdivisionCurve;
+import lagrange.animation.AnimationModel;
+import lagrange.animation.KeyframeBlend;
+import lagrange.animation.KeyframeTrack;
 import lagrange.bench.SubdivisionBenchmark;
+import lagrange.curve.SubdivisionCurve;
+import lagrange.plot.FunctionPlot;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Fork;

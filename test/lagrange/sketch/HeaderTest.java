@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import lagrange.FunctionPlot;
+import lagrange.plot.FunctionPlot;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import processing.awt.PGraphicsJava2D;
@@ -68,7 +68,7 @@ class HeaderTest {
 
     @Test
     void theFreeAreaLeavesTheBandsAndTheMessageLineClear() {
-        lagrange.Area free = Header.freeArea(Sketch.SIZE, Sketch.SIZE, 10);
+        lagrange.mode.Area free = Header.freeArea(Sketch.SIZE, Sketch.SIZE, 10);
         PGraphics g = Offscreen.canvas();
         g.beginDraw();
         g.background(0);

@@ -3,9 +3,9 @@ package lagrange.sketch;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import lagrange.AnimationModel;
-import lagrange.FunctionPlot;
-import lagrange.SubdivisionCurve;
+import lagrange.animation.AnimationModel;
+import lagrange.curve.SubdivisionCurve;
+import lagrange.plot.FunctionPlot;
 import org.junit.jupiter.api.Test;
 
 /** Each view's status line says what the issue asks the window to show. */

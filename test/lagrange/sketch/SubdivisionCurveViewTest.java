@@ -3,7 +3,7 @@ package lagrange.sketch;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import lagrange.SubdivisionCurve;
+import lagrange.curve.SubdivisionCurve;
 import org.junit.jupiter.api.Test;
 import processing.core.PGraphics;
 import processing.data.JSONObject;

@@ -1,0 +1,71 @@
+package lagrange.curve;
+
+/**
+ * Fewer vertices for the same picture: a refined curve has far more points than a drawing needs
+ * where it is nearly straight, and a renderer's cost grows with the vertices it strokes.
+ */
+public final class Polyline {
+
+    private Polyline() {
+    }
+
+    /**
+     * Writes into {@code kept}, in order, the indices of the points of {@code points} (each at
+     * least 2-D; x and y are its first two coordinates) that a drawing needs: the first and the last, every
+     * {@code keepEvery}-th (the points a user placed), and wherever the vertices left out would
+     * stray more than {@code tolerance} from the chord that replaces them. A chord replaces at most
+     * {@code maxRun} steps, which bounds the cost to O(m maxRun) for m points. Returns how many
+     * indices were written.
+     *
+     * @throws IllegalArgumentException if {@code kept} is shorter than {@code points}, or
+     *     keepEvery, tolerance or maxRun is not positive
+     */
+    public static int simplify(double[][] points, int keepEvery, double tolerance, int maxRun, int[] kept) {
+        if (kept.length < points.length) {
+            throw new IllegalArgumentException("room for " + kept.length + " indices, not for " + points.length);
+        }
+        if (keepEvery < 1 || !(tolerance > 0) || maxRun < 1) {
+            throw new IllegalArgumentException("keepEvery " + keepEvery + ", tolerance " + tolerance
+                    + " and maxRun " + maxRun + " must be positive");
+        }
+        if (points.length == 0) {
+            return 0;
+        }
+        kept[0] = 0;
+        int count = 1;
+        int anchor = 0;
+        for (int k = 1; k < points.length; k++) {
+            if (k - anchor > 1 && (k - anchor > maxRun || strays(points, anchor, k, tolerance))) {
+                kept[count++] = k - 1;
+                anchor = k - 1;
+            }
+            if (k % keepEvery == 0 || k == points.length - 1) {
+                kept[count++] = k;
+                anchor = k;
+            }
+        }
+        return count;
+    }
+
+    /** Whether a point strictly between a and b lies farther than tolerance from the chord a-b. */
+    private static boolean strays(double[][] points, int a, int b, double tolerance) {
+        double ax = points[a][0];
+        double ay = points[a][1];
+        double dx = points[b][0] - ax;
+        double dy = points[b][1] - ay;
+        double length = Math.hypot(dx, dy);
+        for (int j = a + 1; j < b; j++) {
+            double px = points[j][0] - ax;
+            double py = points[j][1] - ay;
+            // the distance to the segment: to the line between its ends, to the nearer end beyond them
+            double along = length == 0 ? 0 : (px * dx + py * dy) / length;
+            double distance = along <= 0 ? Math.hypot(px, py)
+                    : along >= length ? Math.hypot(px - dx, py - dy)
+                    : Math.abs(px * dy - py * dx) / length;
+            if (distance > tolerance) {
+                return true;
+            }
+        }
+        return false;
+    }
+}

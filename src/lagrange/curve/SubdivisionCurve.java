@@ -1,0 +1,168 @@
+package lagrange.curve;
+
+import java.util.ArrayList;
+import java.util.List;
+import lagrange.Subdivision;
+import lagrange.mode.Area;
+import lagrange.mode.Grab;
+import lagrange.mode.Mode;
+
+/**
+ * Part B of the lecture: points the user clicks, in order, and the smooth curve through them
+ * refined by {@link Subdivision}. The curve is refined again only after an edit, when it is next
+ * asked for.
+ */
+public final class SubdivisionCurve implements Mode {
+
+    public static final int DEFAULT_LEVELS = 3;
+    /** A press this close to a point's centre, the radius of its disk, grabs the point. */
+    public static final double GRAB_RADIUS = 10;
+    private static final char BACKSPACE = '\b';
+    private static final char DELETE = 127;
+    /** Said when a click lands on the window's text, where no point may go. */
+    static final String OUTSIDE = "click in the drawing area, not on the text, to add a point";
+
+    private final Area area;
+    private final List<double[]> points = new ArrayList<>();
+    private int levels = DEFAULT_LEVELS;
+    private final Grab grab = new Grab();
+    private String notice = "";
+
+    private double[][] refined = new double[0][];
+    private boolean stale;
+    /** How often the curve was refined: tests check that a frame without an edit costs nothing. */
+    int computations;
+
+    /** An empty curve whose points stay in a whole window of the given size in pixels. */
+    public SubdivisionCurve(int width, int height) {
+        this(Area.window(width, height));
+    }
+
+    /** An empty curve whose points stay inside {@code area}. */
+    public SubdivisionCurve(Area area) {
+        this.area = area;
+    }
+
+    @Override
+    public String name() {
+        return "curve by subdivision";
+    }
+
+    @Override
+    public String help() {
+        return "click: add a point   drag a point: move it   r / R: one level fewer / more\n"
+                + "BACKSPACE: remove the last point   SPACE: clear   p: snap picture   TAB: next mode";
+    }
+
+    @Override
+    public void press(double x, double y) {
+        notice = "";
+        int grabbed = pointAt(x, y);
+        if (grabbed < 0 && !area.contains(x, y, GRAB_RADIUS)) {
+            notice = OUTSIDE;
+            return;
+        }
+        if (grabbed < 0) {
+            points.add(new double[] {area.clampX(x), area.clampY(y)});
+            grabbed = points.size() - 1;
+            stale = true;
+        }
+        grab.take(grabbed, x, y, points.get(grabbed)[0], points.get(grabbed)[1]);
+    }
+
+    @Override
+    public void drag(double x, double y) {
+        if (grab.isHeld()) {
+            double[] p = points.get(grab.index());
+            p[0] = area.clampX(grab.x(x)); // the point never leaves the area
+            p[1] = area.clampY(grab.y(y));
+            stale = true;
+        }
+    }
+
+    @Override
+    public void release() {
+        grab.end();
+    }
+
+    @Override
+    public void key(char key, double mouseX, double mouseY) {
+        notice = "";
+        switch (key) {
+            case ' ' -> edit(points::clear);
+            case BACKSPACE, DELETE -> {
+                if (points.isEmpty()) {
+                    notice = "no point to remove";
+                } else {
+                    edit(() -> points.remove(points.size() - 1));
+                }
+            }
+            case 'r', 's' -> setLevels(levels - 1);
+            case 'R', 'S' -> setLevels(levels + 1);
+            default -> {
+            }
+        }
+    }
+
+    private void edit(Runnable change) {
+        change.run();
+        grab.end(); // the held point may be gone
+        stale = true;
+    }
+
+    private void setLevels(int wanted) {
+        if (wanted < 0 || wanted > Subdivision.MAX_LEVELS) {
+            notice = "the level of subdivision stays between 0 and " + Subdivision.MAX_LEVELS;
+            return;
+        }
+        levels = wanted;
+        stale = true;
+    }
+
+    /**
+     * The refined curve, {@code (m - 1) 2^levels + 1} points for m clicked points (consecutive
+     * equal clicks merged). The array is the model's own: read it, do not keep or change it.
+     */
+    public double[][] refined() {
+        if (stale) {
+            stale = false;
+            computations++;
+            refined = Subdivision.refine(points.toArray(double[][]::new), levels);
+        }
+        return refined;
+    }
+
+    @Override
+    public String message() {
+        if (!notice.isEmpty()) {
+            return notice;
+        }
+        return points.size() < 2 ? "click in the window to add points; the curve goes through them in order" : "";
+    }
+
+    /** The topmost point whose disk holds (x, y), or -1. */
+    private int pointAt(double x, double y) {
+        for (int i = points.size() - 1; i >= 0; i--) {
+            if (Math.hypot(points.get(i)[0] - x, points.get(i)[1] - y) <= GRAB_RADIUS) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    public int size() {
+        return points.size();
+    }
+
+    public double x(int i) {
+        return points.get(i)[0];
+    }
+
+    public double y(int i) {
+        return points.get(i)[1];
+    }
+
+    public int levels() {
+        return levels;
+    }
+}

@@ -1,0 +1,117 @@
+package lagrange.plot;
+
+import java.util.Arrays;
+import lagrange.mode.Area;
+
+/**
+ * The function plot's constraints (t, y) in window pixels: up to {@link #MAX} of them, of which
+ * the first n are in use (the polynomial goes through those) and the rest hidden but kept, so
+ * that ',' then '.' brings a point back where it was. Every point stays inside the area.
+ */
+final class Constraints {
+
+    /** Keys '0'..'9' reach every constraint, and the recursion (2^n calls a sample) stays fast. */
+    static final int MAX = 10;
+
+    private final Area area;
+    private final double[] ts = new double[MAX];
+    private final double[] ys = new double[MAX];
+    private int count;
+    private int n;
+
+    /** The given constraints, all in use, each clamped into {@code area}. */
+    Constraints(Area area, double[] ts, double[] ys) {
+        this.area = area;
+        for (int i = 0; i < ts.length; i++) {
+            this.ts[i] = area.clampX(ts[i]);
+            this.ys[i] = area.clampY(ys[i]);
+        }
+        count = ts.length;
+        n = count;
+    }
+
+    int n() {
+        return n;
+    }
+
+    int count() {
+        return count;
+    }
+
+    double t(int i) {
+        return ts[i];
+    }
+
+    double y(int i) {
+        return ys[i];
+    }
+
+    /** The nodes and values in use, fresh copies for {@link lagrange.Neville}. */
+    double[] usedTs() {
+        return Arrays.copyOf(ts, n);
+    }
+
+    double[] usedYs() {
+        return Arrays.copyOf(ys, n);
+    }
+
+    /** Moves constraint i to (t, y), clamped into the area. */
+    void move(int i, double t, double y) {
+        ts[i] = area.clampX(t);
+        ys[i] = area.clampY(y);
+    }
+
+    /** Puts the first {@code wanted} constraints in use, at least 1 and at most all. */
+    void use(int wanted) {
+        n = Math.max(1, Math.min(wanted, count));
+    }
+
+    /**
+     * Appends a constraint at (t, y), clamped, and puts all in use; or says why not: there are
+     * {@link #MAX} already, or another constraint has that t.
+     */
+    String append(double t, double y) {
+        if (count == MAX) {
+            return "at most " + MAX + " points (keys 0-9)";
+        }
+        double clamped = area.clampX(t);
+        for (int i = 0; i < count; i++) {
+            if (ts[i] == clamped) {
+                return "no point added: point " + i + " already has t = " + format(clamped);
+            }
+        }
+        ts[count] = clamped;
+        ys[count++] = area.clampY(y);
+        n = count;
+        return "";
+    }
+
+    /** The last drawn (topmost) constraint in use nearest (x, y). */
+    int nearest(double x, double y) {
+        int best = n - 1;
+        for (int i = n - 2; i >= 0; i--) {
+            if (Math.hypot(ts[i] - x, ys[i] - y) < Math.hypot(ts[best] - x, ys[best] - y)) {
+                best = i;
+            }
+        }
+        return best;
+    }
+
+    /** Why the constraints in use have no polynomial (two share a t), or "". */
+    String sharedT() {
+        for (int i = 0; i < n; i++) {
+            for (int k = 0; k < i; k++) {
+                if (ts[k] == ts[i]) {
+                    return "no curve: points " + k + " and " + i + " have the same t = " + format(ts[i])
+                            + "; drag one aside";
+                }
+            }
+        }
+        return "";
+    }
+
+    /** A whole number without ".0", as the window shows pixels. */
+    static String format(double v) {
+        return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
+    }
+}

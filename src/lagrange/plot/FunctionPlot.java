@@ -1,0 +1,193 @@
+package lagrange.plot;
+
+import java.util.Arrays;
+import lagrange.Neville;
+import lagrange.Neville.Method;
+import lagrange.mode.Area;
+import lagrange.mode.Grab;
+import lagrange.mode.Mode;
+
+/**
+ * Part A of the lecture: constraints (t, y) in window pixels that the user selects and drags, and
+ * the polynomial through the first n of them sampled at every pixel column. The samples are
+ * computed again only after an edit, when they are next asked for.
+ */
+public final class FunctionPlot implements Mode {
+
+    /** Keys '0'..'9' reach every constraint, and the recursion (2^n calls a sample) stays fast. */
+    public static final int MAX_CONSTRAINTS = Constraints.MAX;
+
+    private static final double[] LECTURE_TS = {10, 100, 200, 400, 590};
+    private static final double[] LECTURE_YS = {500, 300, 200, 400, 300};
+
+    private final Constraints constraints;
+    private final Grab grab = new Grab();
+    private int selected = -1;
+    private Method method = Method.RECURSIVE;
+    private String notice = "";
+
+    private final double[] columns;
+    private final double[] curve;
+    private boolean stale = true;
+    private String curveProblem = "";
+    /** How often the curve was computed: tests check that a frame without an edit costs nothing. */
+    int computations;
+
+    /** A plot over a whole window of the given size in pixels, with the lecture's five constraints. */
+    public FunctionPlot(int width, int height) {
+        this(width, Area.window(width, height));
+    }
+
+    /**
+     * A plot sampled at pixel columns 0..columns-1, with the lecture's five constraints, which
+     * stay inside {@code area}.
+     */
+    public FunctionPlot(int columns, Area area) {
+        if (columns < 1) {
+            throw new IllegalArgumentException("a plot needs at least one column, not " + columns);
+        }
+        constraints = new Constraints(area, LECTURE_TS, LECTURE_YS);
+        this.columns = new double[columns];
+        Arrays.setAll(this.columns, x -> x);
+        curve = new double[columns];
+    }
+
+    @Override
+    public String name() {
+        return "function plot";
+    }
+
+    @Override
+    public String help() {
+        return "press + drag: move the nearest point   0-9: select a point   r / i: recursive / iterative\n"
+                + ", / .: fewer / more points   p: snap picture   TAB: next mode";
+    }
+
+    @Override
+    public void press(double x, double y) {
+        notice = "";
+        selected = constraints.nearest(x, y);
+        grab.take(selected, x, y, constraints.t(selected), constraints.y(selected));
+    }
+
+    @Override
+    public void drag(double x, double y) {
+        if (grab.isHeld()) {
+            constraints.move(grab.index(), grab.x(x), grab.y(y));
+            stale = true;
+        }
+    }
+
+    @Override
+    public void release() {
+        grab.end();
+    }
+
+    @Override
+    public void key(char key, double mouseX, double mouseY) {
+        notice = "";
+        if (key >= '0' && key <= '9') {
+            select(key - '0');
+        } else if (key == 'r' || key == 'i') {
+            method = key == 'r' ? Method.RECURSIVE : Method.ITERATIVE;
+            stale = true;
+        } else if (key == ',') {
+            if (constraints.n() == 1) {
+                notice = "at least one point: through one point the polynomial is a constant";
+            }
+            use(constraints.n() - 1);
+        } else if (key == '.') {
+            more(mouseX, mouseY);
+        }
+    }
+
+    private void select(int digit) {
+        if (digit < constraints.n()) {
+            selected = digit;
+            grab.end(); // the drag goes on moving nothing, not the point just selected
+        } else {
+            notice = "there is no point " + digit + ": points 0.." + (constraints.n() - 1) + " are in use";
+        }
+    }
+
+    private void use(int wanted) {
+        constraints.use(wanted);
+        if (selected >= constraints.n()) {
+            selected = -1;
+            grab.end(); // a hidden point is not dragged on: the drag ends with its point
+        }
+        stale = true;
+    }
+
+    /** '.' shows the next hidden point, or when all are in use appends one at the mouse. */
+    private void more(double x, double y) {
+        if (constraints.n() < constraints.count()) {
+            use(constraints.n() + 1);
+            return;
+        }
+        notice = constraints.append(x, y);
+        if (notice.isEmpty()) {
+            selected = constraints.count() - 1;
+            grab.end();
+            stale = true;
+        }
+    }
+
+    /**
+     * The polynomial's value at every pixel column x = 0..width-1, or null when it has none
+     * (two constraints in use share a t; {@link #message()} says which). The array is the
+     * model's own, refreshed only after an edit: read it, do not keep or change it.
+     */
+    public double[] curve() {
+        if (stale) {
+            stale = false;
+            computations++;
+            curveProblem = constraints.sharedT();
+            if (curveProblem.isEmpty()) {
+                Neville.sample(method, constraints.usedTs(), constraints.usedYs(), columns, curve);
+            }
+        }
+        return curveProblem.isEmpty() ? curve : null;
+    }
+
+    /** A refused edit, and why there is no curve: both, when both apply. */
+    @Override
+    public String message() {
+        curve();
+        return notice.isEmpty() || curveProblem.isEmpty() ? notice + curveProblem : notice + "; " + curveProblem;
+    }
+
+    /** How many constraints the polynomial goes through (the first n). */
+    public int n() {
+        return constraints.n();
+    }
+
+    /** How many constraints there are, in use or hidden. */
+    public int count() {
+        return constraints.count();
+    }
+
+    /** The selected constraint, or -1 if none is. */
+    public int selected() {
+        return selected;
+    }
+
+    public Method method() {
+        return method;
+    }
+
+    public double t(int i) {
+        return constraints.t(check(i));
+    }
+
+    public double y(int i) {
+        return constraints.y(check(i));
+    }
+
+    private int check(int i) {
+        if (i < 0 || i >= constraints.count()) {
+            throw new IllegalArgumentException("no constraint " + i + " of " + constraints.count());
+        }
+        return i;
+    }
+}

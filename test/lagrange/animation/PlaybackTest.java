@@ -1,0 +1,88 @@
+package lagrange.animation;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+
+class PlaybackTest {
+
+    private static Playback playingFrom(double time) {
+        Playback playback = new Playback();
+        playback.seek(time);
+        playback.toggle();
+        return playback;
+    }
+
+    @Test
+    void startsPausedAtZeroAndToggles() {
+        Playback playback = new Playback();
+        assertFalse(playback.isPlaying());
+        assertEquals(0, playback.time());
+        playback.toggle();
+        assertTrue(playback.isPlaying());
+        playback.toggle();
+        assertFalse(playback.isPlaying());
+    }
+
+    @ParameterizedTest
+    @CsvSource({
+        // loop [1, 3]: time = 1 + (time + seconds - 1) mod 2
+        "1,   0.5,  1.5",
+        "1.5, 1.25, 2.75",
+        "2.5, 1,    1.5",
+        "3,   0.25, 1.25",
+        "2,   1,    1",
+        "1,   9.5,  2.5",
+    })
+    void playingLoopsFromTheFirstKeyframeToTheLast(double from, double seconds, double expected) {
+        Playback playback = playingFrom(from);
+        playback.advance(seconds, 1, 3);
+        assertEquals(expected, playback.time(), 1e-12 * 3);
+    }
+
+    @Test
+    void manySmallStepsGoRoundTheLoop() {
+        Playback playback = playingFrom(0);
+        for (int frame = 0; frame < 150; frame++) {
+            playback.advance(1.0 / 60, 0, 2);
+        }
+        // 2.5 s of frames round a 2 s loop
+        assertEquals(0.5, playback.time(), 150 * 1e-15 * 2);
+    }
+
+    @Test
+    void pausedOrSingleKeyframeTimeStandsStill() {
+        Playback paused = new Playback();
+        paused.seek(1.5);
+        paused.advance(0.5, 1, 3);
+        assertEquals(1.5, paused.time());
+        Playback single = playingFrom(2);
+        single.advance(0.5, 2, 2);
+        assertEquals(2, single.time());
+    }
+
+    @Test
+    void refusesTimeGoingBackOrNotFinite() {
+        Playback playback = playingFrom(1);
+        assertThrows(IllegalArgumentException.class, () -> playback.advance(-0.1, 0, 2));
+        assertThrows(IllegalArgumentException.class, () -> playback.advance(Double.NaN, 0, 2));
+        assertThrows(IllegalArgumentException.class, () -> playback.advance(Double.POSITIVE_INFINITY, 0, 2));
+        assertThrows(IllegalArgumentException.class, () -> playback.advance(0.1, 2, 0));
+        assertThrows(IllegalArgumentException.class, () -> playback.seek(Double.NaN));
+        assertEquals(1, playback.time());
+    }
+
+    @Test
+    void keepWithinClampsTheTime() {
+        Playback playback = playingFrom(5);
+        playback.keepWithin(0, 2);
+        assertEquals(2, playback.time());
+        playback.keepWithin(3, 4);
+        assertEquals(3, playback.time());
+    }
+}

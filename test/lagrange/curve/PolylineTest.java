@@ -1,0 +1,88 @@
+package lagrange.curve;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+
+class PolylineTest {
+
+    private static final double TOLERANCE = 0.25;
+
+    private static double[][] line(int m) {
+        double[][] points = new double[m][];
+        for (int k = 0; k < m; k++) {
+            points[k] = new double[] {10 + 2 * k, 20 + k};
+        }
+        return points;
+    }
+
+    @ParameterizedTest(name = "{0} points, runs of at most {1}")
+    @CsvSource({"100, 16", "100, 1000", "17, 16", "2, 4"})
+    void aStraightLineKeepsOnlyItsEndsAndOneVertexPerRun(int m, int maxRun) {
+        int[] kept = new int[m];
+        int count = Polyline.simplify(line(m), m, TOLERANCE, maxRun, kept);
+        assertEquals(1 + (int) Math.ceil((m - 1) / (double) maxRun), count);
+        assertEquals(0, kept[0]);
+        assertEquals(m - 1, kept[count - 1]);
+    }
+
+    @Test
+    void thePointsAUserPlacedAreAlwaysKeptExactly() {
+        int[] kept = new int[33];
+        int count = Polyline.simplify(line(33), 8, TOLERANCE, 1000, kept);
+        assertArrayEquals(new int[] {0, 8, 16, 24, 32}, java.util.Arrays.copyOf(kept, count));
+    }
+
+    @ParameterizedTest(name = "radius {0}")
+    @CsvSource({"3", "20", "250"})
+    void everyLeftOutPointOfACircleLiesWithinTheToleranceOfTheDrawing(double radius) {
+        int m = 2001;
+        double[][] points = new double[m][];
+        for (int k = 0; k < m; k++) {
+            double a = 2 * Math.PI * k / (m - 1);
+            points[k] = new double[] {300 + radius * Math.cos(a), 300 + radius * Math.sin(a)};
+        }
+        int[] kept = new int[m];
+        int count = Polyline.simplify(points, m - 1, TOLERANCE, 64, kept);
+        assertTrue(count < m / 4, "a circle needs far fewer vertices: " + count);
+        // each left-out point lies within the tolerance of the chord that replaces it
+        for (int i = 1; i < count; i++) {
+            double[] a = points[kept[i - 1]];
+            double[] b = points[kept[i]];
+            for (int j = kept[i - 1] + 1; j < kept[i]; j++) {
+                double distance = toSegment(points[j], a[0], a[1], b[0], b[1]);
+                assertTrue(distance <= TOLERANCE, "point " + j + " strays " + distance);
+            }
+        }
+    }
+
+    private static double toSegment(double[] p, double ax, double ay, double bx, double by) {
+        double dx = bx - ax;
+        double dy = by - ay;
+        double s = Math.max(0, Math.min(1, ((p[0] - ax) * dx + (p[1] - ay) * dy) / (dx * dx + dy * dy)));
+        return Math.hypot(p[0] - ax - s * dx, p[1] - ay - s * dy);
+    }
+
+    @Test
+    void aSharpTurnIsKept() {
+        double[][] points = {{0, 0}, {10, 0}, {20, 0}, {20, 10}, {20, 20}};
+        int[] kept = new int[5];
+        assertEquals(3, Polyline.simplify(points, 100, TOLERANCE, 100, kept));
+        assertArrayEquals(new int[] {0, 2, 4}, java.util.Arrays.copyOf(kept, 3), "the corner (20, 0) stays");
+    }
+
+    @Test
+    void badArgumentsAreRefused() {
+        int[] room = new int[5];
+        assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(6), 1, TOLERANCE, 4, room));
+        assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(5), 0, TOLERANCE, 4, room));
+        assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(5), 1, 0, 4, room));
+        assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(5), 1, TOLERANCE, 0, room));
+        assertEquals(0, Polyline.simplify(new double[0][], 1, TOLERANCE, 4, room));
+    }
+}
