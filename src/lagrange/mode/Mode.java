@@ -26,6 +26,17 @@ public interface Mode {
     /** A key was typed while the mouse was at (mouseX, mouseY). Unknown keys are ignored. */
     void key(char key, double mouseX, double mouseY);
 
+    /** The four arrow keys, which the window reports apart from typed characters. */
+    enum Arrow { LEFT, RIGHT, UP, DOWN }
+
+    /** An arrow key was pressed; only modes that step something use it. */
+    default void arrow(Arrow arrow) {
+    }
+
+    /** The mouse moved to (x, y) with no button down; only modes that follow the pointer use it. */
+    default void hover(double x, double y) {
+    }
+
     /** Time went on by {@code seconds} (once a frame); only modes that play something use it. */
     default void advance(double seconds) {
     }

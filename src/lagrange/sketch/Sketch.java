@@ -68,6 +68,11 @@ public class Sketch extends PApplet {
     }
 
     @Override
+    public void mouseMoved() {
+        mode().hover(mouseX, mouseY);
+    }
+
+    @Override
     public void mouseDragged() {
         mode().drag(mouseX, mouseY);
     }
@@ -87,6 +92,18 @@ public class Sketch extends PApplet {
             notice = snapshots.snap(g, views.get(current).snapshot());
         } else if (key != CODED) {
             mode().key(key, mouseX, mouseY);
+        } else if (arrow(keyCode) != null) {
+            mode().arrow(arrow(keyCode));
         }
+    }
+
+    private static Mode.Arrow arrow(int code) {
+        return switch (code) {
+            case LEFT -> Mode.Arrow.LEFT;
+            case RIGHT -> Mode.Arrow.RIGHT;
+            case UP -> Mode.Arrow.UP;
+            case DOWN -> Mode.Arrow.DOWN;
+            default -> null;
+        };
     }
 }
