@@ -1,156 +1,218 @@
 package lagrange;
 
+import java.util.function.Function;
+
 /**
- * Interpolating subdivision of a polyline, as in the lecture's Project 1 part B: each round
- * inserts one new point in every edge (P_i, P_i+1) and keeps the old points, so the polyline
- * converges to a smooth curve through the original points.
+ * Subdivision of an open polyline into a smooth curve, as in the lecture's Project 1 part B:
+ * each round inserts one new point in every edge, so m points become (m-1) * 2^levels + 1.
  *
- * <p>The new point of an edge is the Lagrange polynomial (evaluated by {@link Neville}) through
- * the edge's neighbours P_i-1, P_i, P_i+1, P_i+2, one polynomial per coordinate, at the middle
- * of the edge's parameter interval. The parameters come from edge lengths: the first neighbour
- * has t = 0 and each next one adds the Euclidean length of the edge before it. The first and the
- * last edge use the three neighbours P_0, P_1, P_2 and P_m-3, P_m-2, P_m-1; two points use both.
- * With equal edge lengths this is the four-point scheme: the new point is
- * (-P_i-1 + 9 P_i + 9 P_i+1 - P_i+2) / 16 inside and (3 P_0 + 6 P_1 - P_2) / 8 at the ends.
+ * <p>{@link #refine} is the lecture's interpolating scheme: the old points stay and the new point
+ * of an edge (P_i, P_i+1) is the Lagrange polynomial (the one Neville's algorithm evaluates)
+ * through the neighbours P_i-1, P_i, P_i+1, P_i+2, one polynomial per coordinate, at the middle
+ * of the edge's parameter interval; the first and the last edge use three neighbours, two points
+ * both. The parameters grow by a step per edge chosen by the {@link Parametrization}. With equal
+ * steps this is the four-point scheme: (-P_i-1 + 9 P_i + 9 P_i+1 - P_i+2) / 16 inside,
+ * (3 P_0 + 6 P_1 - P_2) / 8 at the ends. {@link #jSpline} is Rossignac and Schaefer's J_s family,
+ * from that four-point scheme (s = 0) through the cubic B-spline (s = 1) and beyond.
  *
  * <p>Cost: O(m * 2^levels) for m points of a fixed dimension. Bad input (levels out of range,
  * null, mixed or zero dimensions, NaN or infinite coordinates) gets an
- * {@link IllegalArgumentException} naming the problem; inputs are never modified.
+ * {@link IllegalArgumentException} naming the problem; inputs are never modified. Finite input
+ * never gives NaN or infinity: the answer is the correct finite curve, or an
+ * IllegalArgumentException saying that this curve overflows the double range.
  */
 public final class Subdivision {
+
+    /** How the parameter t grows along an edge of the polyline, for {@link #refine}. */
+    public enum Parametrization {
+        /** Steps of 1, whatever the edge length: the plain four-point scheme. */
+        UNIFORM,
+        /** Steps of the edge's Euclidean length, the lecture's choice. */
+        CHORDAL,
+        /**
+         * Steps of the square root of the edge length (Yuksel, Schaefer and Keyser, "Parameterization
+         * and applications of Catmull-Rom curves", CAD 2011): no cusps or loops within an edge.
+         */
+        CENTRIPETAL
+    }
 
     /** The most rounds {@link #refine} performs; 30 points become 7,425 at this level. */
     public static final int MAX_LEVELS = 8;
 
     /**
-     * An edge shorter than this fraction of its neighbours' parameter span counts as a repeated
-     * point: a neighbour behind it would be a near-double node with weights near 1/fraction,
-     * amplifying round-off without bound, so it is left out; such an edge itself gets its plain
-     * midpoint. No edge a user draws is this short; it keeps the output finite in any case.
+     * Inputs whose largest coordinate passes 2^(1023 - HEADROOM) are refined scaled down by
+     * 2^-HEADROOM (exactly) and scaled back. Inside, lengths grow up to 2 sqrt(dimension) times
+     * the coordinates, three of them are summed, and a weight next to an edge just above the
+     * negligible length reaches about 2^41: 2^64 leaves room for all of it, so that only a curve
+     * that truly leaves the double range overflows.
      */
-    private static final double NEGLIGIBLE_EDGE = 0x1p-40;
+    private static final int HEADROOM = 64;
 
-    /** The weights of the plain midpoint of an edge. */
-    private static final double[] MIDPOINT_WEIGHTS = {0.5, 0.5};
+    private static final double LARGEST_UNSCALED = Math.scalb(1.0, Double.MAX_EXPONENT - HEADROOM);
+
+    /** One round of a scheme on the points at the multiples of step, writing those halfway. */
+    interface Round {
+        void insertMidpoints(double[][] curve, int step);
+    }
 
     private Subdivision() {
     }
 
     /**
-     * Refines the polyline {@code points} by {@code levels} rounds of the scheme in the class
-     * comment. Consecutive equal points (a double click) are first merged into one, so that no
-     * edge has length 0; then m points become (m-1) * 2^levels + 1, with original point i
-     * unchanged at index i * 2^levels. No points give none, one point gives a copy of it. Inputs
-     * are not modified. The output holds no NaN or infinity: merging, and leaving out a neighbour
-     * behind a negligibly short edge, keep the weights bounded, and lengths and parameters are
-     * scaled by powers of two, so coordinates near 1e100 or 1e-100 work as well as pixels.
+     * {@code refine(points, levels, Parametrization.CHORDAL)}: the lecture's scheme with the edge
+     * lengths as parameter steps. Cost O(m * 2^levels).
+     *
+     * @throws IllegalArgumentException as {@link #refine(double[][], int, Parametrization)}
+     */
+    public static double[][] refine(double[][] points, int levels) {
+        return refine(points, levels, Parametrization.CHORDAL);
+    }
+
+    /**
+     * Refines the polyline {@code points} by {@code levels} rounds of the lecture's scheme (see
+     * the class comment) with the parameter steps of {@code parametrization}. Consecutive equal
+     * points (a double click) are first merged into one; then m points become
+     * (m-1) * 2^levels + 1, with point i unchanged at index i * 2^levels. No points give none,
+     * one point gives a copy of it. Where an edge is shorter than 2^-40 of its neighbours' span,
+     * the neighbour behind it is left out (it would be a near-double node with weights without
+     * bound) and the edge itself gets its midpoint; lengths and parameters are scaled by powers
+     * of two, so coordinates near 1e300 or 1e-300 work as well as pixels.
      *
      * <p>Cost: O(m * 2^levels) time and space for points of a fixed dimension.
      *
      * @param points {@code points[i]} holds the coordinates of point i, any dimension of at least 1
      * @param levels the number of rounds, 0 to {@link #MAX_LEVELS}
+     * @param parametrization the parameter step of an edge: 1, its length or its square root
      * @return new arrays: the refined points, in order
-     * @throws IllegalArgumentException if levels is below 0 or above MAX_LEVELS, points or a
-     *     point is null, a point has no coordinates or another dimension than point 0, or a
-     *     coordinate is NaN or infinite (the message names the point and the coordinate)
+     * @throws IllegalArgumentException if levels is below 0 or above MAX_LEVELS, parametrization,
+     *     points or a point is null, a point has no coordinates or another dimension than point
+     *     0, a coordinate is NaN or infinite (the message names the point and the coordinate), or
+     *     the curve through the points has a coordinate beyond ±{@link Double#MAX_VALUE}
      */
-    public static double[][] refine(double[][] points, int levels) {
+    public static double[][] refine(double[][] points, int levels,
+            Parametrization parametrization) {
+        requireLevels(levels);
+        if (parametrization == null) {
+            throw new IllegalArgumentException("parametrization is null");
+        }
+        return subdivide(points, levels, curve -> new NevilleScheme(parametrization, curve.length),
+                true, "refine (" + parametrization + ")", "scale the points down");
+    }
+
+    /**
+     * Refines the open polyline {@code points} by {@code levels} rounds of Rossignac and
+     * Schaefer's J_s split-and-tweak scheme ("J-splines", CAD 2008). Each round computes, for each
+     * inner vertex, D_j = (V_j-1 + V_j+1) / 8 - V_j / 4, and D_0 = D_1, D_last = D_last-1 at the
+     * ends; every edge gets M = (V_j + V_j+1) / 2 - (1 - s) (D_j + D_j+1) / 2, and each inner vertex
+     * moves to V_j + s D_j while the two end vertices stay. Inside, a vertex becomes
+     * (s V_j-1 + (8 - 2s) V_j + s V_j+1) / 8 and an edge point
+     * (-(1-s) V_j-1 + (9-s) V_j + (9-s) V_j+1 - (1-s) V_j+2) / 16; the first edge gets
+     * ((3+s) V_0 + (6-2s) V_1 - (1-s) V_2) / 8, the last one its mirror image. So J_0 is
+     * {@code refine(points, levels, UNIFORM)} (the same points up to round-off, end edges
+     * included), J_1 the cubic B-spline, J_1.5 the quintic B-spline, J_0.5 Rossignac's
+     * compromise. Two points give their segment, one a copy of it, none none; consecutive equal
+     * points are merged first; (m-1) * 2^levels + 1 points out, the first and the last exactly
+     * the input's.
+     *
+     * <p>Cost: O(m * 2^levels) time and space for points of a fixed dimension.
+     *
+     * @param points {@code points[i]} holds the coordinates of point i, any dimension of at least 1
+     * @param levels the number of rounds, 0 to {@link #MAX_LEVELS}
+     * @param s the tension: 0 interpolates, 1 and more smooth
+     * @return new arrays: the refined points, in order
+     * @throws IllegalArgumentException if levels is below 0 or above MAX_LEVELS, s is NaN or
+     *     infinite, points or a point is null, a point has no coordinates or another dimension
+     *     than point 0, a coordinate is NaN or infinite, or the refined curve has a coordinate
+     *     beyond ±{@link Double#MAX_VALUE} (a large |s| makes the scheme grow without bound)
+     */
+    public static double[][] jSpline(double[][] points, int levels, double s) {
+        requireLevels(levels);
+        Validation.requireFinite(s, "s");
+        return subdivide(points, levels, curve -> new JSpline(s, curve.length, curve[0].length),
+                false, "jSpline with s = " + s, "scale the points down or take a smaller |s|");
+    }
+
+    private static void requireLevels(int levels) {
         if (levels < 0 || levels > MAX_LEVELS) {
             throw new IllegalArgumentException("levels is " + levels
                     + ": it must be between 0 and MAX_LEVELS (" + MAX_LEVELS + ")");
         }
+    }
+
+    /**
+     * Checks and merges the points, lays them out at the multiples of 2^levels, runs the rounds
+     * from the coarsest, and scales back what was scaled down. Every point is computed once, in
+     * place: round r fills the odd multiples of 2^levels / 2^r.
+     *
+     * @param keepsEveryPoint whether the scheme keeps every input point (else only the two ends):
+     *     those are put back as given, in case scaling down rounded a tiny coordinate
+     */
+    private static double[][] subdivide(double[][] points, int levels,
+            Function<double[][], Round> scheme, boolean keepsEveryPoint, String what,
+            String remedy) {
         double[][] corners = copyMergingRepeats(points);
         if (corners.length < 2) {
             return corners;
         }
-        // Every point is computed once, in place: round r fills the odd multiples of spacing / 2^r.
+        double[][] given = corners;
+        boolean scaled = largestMagnitude(corners) > LARGEST_UNSCALED;
+        if (scaled) {
+            given = corners.clone();
+            for (int i = 0; i < corners.length; i++) {
+                corners[i] = scaledByPowerOfTwo(corners[i], -HEADROOM);
+            }
+        }
         int spacing = 1 << levels;
         double[][] curve = new double[(corners.length - 1) * spacing + 1][];
         for (int i = 0; i < corners.length; i++) {
             curve[i * spacing] = corners[i];
         }
-        double[] edgeLengths = new double[curve.length];
-        // Neville takes exactly its nodes, so one reusable parameter array per stencil size.
-        double[][] parameters = {null, null, new double[2], new double[3], new double[4]};
+        Round round = scheme.apply(curve);
         for (int step = spacing; step > 1; step /= 2) {
-            insertMidpoints(curve, step, edgeLengths, parameters);
+            round.insertMidpoints(curve, step);
+        }
+        for (int k = 0; k < curve.length; k++) {
+            if (scaled) {
+                curve[k] = scaledByPowerOfTwo(curve[k], HEADROOM);
+            }
+            requireInRange(curve[k], k, what, remedy);
+        }
+        for (int i = 0; i < given.length; i++) {
+            if (keepsEveryPoint || i == 0 || i == given.length - 1) {
+                curve[i * spacing] = given[i];
+            }
         }
         return curve;
     }
 
-    /** One round on the points at the multiples of step, writing the points halfway between. */
-    private static void insertMidpoints(double[][] curve, int step, double[] edgeLengths,
-            double[][] parameters) {
-        int edges = (curve.length - 1) / step;
-        for (int e = 0; e < edges; e++) {
-            edgeLengths[e] = distance(curve[e * step], curve[(e + 1) * step]);
-        }
-        for (int e = 0; e < edges; e++) {
-            // The neighbours are points first..last of this round: e-1..e+2, clipped at the ends.
-            int first = Math.max(0, e - 1);
-            int last = Math.min(edges, e + 2);
-            double span = 0;
-            for (int k = first; k < last; k++) {
-                span += edgeLengths[k];
+    private static void requireInRange(double[] point, int index, String what, String remedy) {
+        for (int d = 0; d < point.length; d++) {
+            // NaN can only come from infinity minus infinity: an overflow as well
+            if (!Double.isFinite(point[d])) {
+                throw new IllegalArgumentException(what + ": the curve through these points "
+                        + "overflows the double range at refined point " + index + ", coordinate "
+                        + d + " (beyond ±" + Double.MAX_VALUE + "); " + remedy);
             }
-            double negligible = NEGLIGIBLE_EDGE * span;
-            int newIndex = e * step + step / 2;
-            if (edgeLengths[e] <= negligible) {
-                curve[newIndex] = combine(MIDPOINT_WEIGHTS, curve, e, step);
-                continue;
-            }
-            if (first < e && edgeLengths[first] <= negligible) {
-                first++;
-            }
-            if (last > e + 1 && edgeLengths[last - 1] <= negligible) {
-                last--;
-            }
-            double[] ts = parameters[last - first + 1]; // ts[0] stays 0, the first neighbour's
-            for (int k = 1; k < ts.length; k++) {
-                ts[k] = ts[k - 1] + edgeLengths[first + k - 1];
-            }
-            // Scaling all parameters by one power of two is exact and leaves the weights as they
-            // are, but keeps their products of differences clear of overflow and underflow.
-            double unit = Math.scalb(1.0, -Math.getExponent(ts[ts.length - 1]));
-            for (int k = 1; k < ts.length; k++) {
-                ts[k] *= unit;
-            }
-            double middle = (ts[e - first] + ts[e - first + 1]) / 2;
-            curve[newIndex] = combine(Neville.weights(ts, middle), curve, first, step);
         }
     }
 
-    /** The point sum of weights[k] times the point at (first + k) * step. */
-    private static double[] combine(double[] weights, double[][] curve, int first, int step) {
-        double[] point = new double[curve[0].length];
-        for (int k = 0; k < weights.length; k++) {
-            double[] neighbour = curve[(first + k) * step];
-            for (int d = 0; d < point.length; d++) {
-                point[d] += weights[k] * neighbour[d];
-            }
-        }
-        return point;
-    }
-
-    /**
-     * The Euclidean distance, computed on the differences scaled by a power of two (exactly) so
-     * that their squares neither overflow for huge coordinates nor underflow for tiny ones.
-     */
-    private static double distance(double[] a, double[] b) {
+    private static double largestMagnitude(double[][] points) {
         double largest = 0;
-        for (int d = 0; d < a.length; d++) {
-            largest = Math.max(largest, Math.abs(b[d] - a[d]));
+        for (double[] point : points) {
+            for (double coordinate : point) {
+                largest = Math.max(largest, Math.abs(coordinate));
+            }
         }
-        if (largest == 0) {
-            return 0;
+        return largest;
+    }
+
+    /** A new point, 2^exponent times the given one: exact unless the result is subnormal. */
+    private static double[] scaledByPowerOfTwo(double[] point, int exponent) {
+        double[] scaled = new double[point.length];
+        for (int d = 0; d < point.length; d++) {
+            scaled[d] = Math.scalb(point[d], exponent);
         }
-        double unit = Math.scalb(1.0, Math.getExponent(largest));
-        double squares = 0;
-        for (int d = 0; d < a.length; d++) {
-            double scaled = (b[d] - a[d]) / unit;
-            squares += scaled * scaled;
-        }
-        return Math.sqrt(squares) * unit;
+        return scaled;
     }
 
     /** Coordinates compared with ==, so that 0.0 and -0.0 are one place. */
