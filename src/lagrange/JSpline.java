@@ -5,7 +5,7 @@ package lagrange;
  * on an open polyline (see there for the rules). The displacements D_j of one round live in one
  * flat array, reused by every round, so that a round allocates nothing but its new points.
  */
-final class JSpline implements Subdivision.Round {
+final class JSpline implements Refinement.Round {
 
     private final double s;
     private final int dimension;

@@ -8,7 +8,7 @@ import lagrange.Subdivision.Parametrization;
  * parameter interval, with parameter steps from the {@link Parametrization}. One object per call
  * holds the scratch arrays, so that a round allocates nothing but its new points.
  */
-final class NevilleScheme implements Subdivision.Round {
+final class NevilleScheme implements Refinement.Round {
 
     /**
      * A parameter step shorter than this fraction of its neighbours' span counts as a repeated
