@@ -122,15 +122,13 @@ final class NevilleScheme implements Refinement.Round {
 
     /**
      * The Euclidean distance, computed on the differences scaled by a power of two (exactly) so
-     * that their squares neither overflow for huge coordinates nor underflow for tiny ones.
+     * that their squares neither overflow for huge coordinates nor underflow for tiny ones. Equal
+     * points need no case of their own: 0 over the (subnormal) unit 2^-1023 is still 0.
      */
     private static double distance(double[] a, double[] b) {
         double largest = 0;
         for (int d = 0; d < a.length; d++) {
             largest = Math.max(largest, Math.abs(b[d] - a[d]));
-        }
-        if (largest == 0) {
-            return 0;
         }
         double unit = Math.scalb(1.0, Math.getExponent(largest));
         double squares = 0;

@@ -1,17 +1,15 @@
 package lagrange;
 
+import static lagrange.SubdivisionFixtures.wiggle;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertNotSame;
-import static org.junit.jupiter.api.Assertions.assertThrows;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import org.junit.jupiter.params.provider.ValueSource;
 
-/** Subdivision against closed forms: the four-point scheme, lines, counts, motions, bad input. */
+/** refine against closed forms: the four-point scheme, lines, two points, 1-D, counts. */
 class SubdivisionTest {
 
     /** Round-off of double, relative to the size of the coordinates. */
@@ -160,170 +158,5 @@ class SubdivisionTest {
         for (int i = 0; i < points.length; i++) {
             assertArrayEquals(points[i], refined[i << levels], 0, "point " + i);
         }
-    }
-
-    /** refine(M P) = M refine(P) for M = rotation by angle, uniform scale, then translation. */
-    @ParameterizedTest
-    @CsvSource({
-        "0.5, 1, 0, 0, 4",
-        "2, 3.5, 100, -40, 6",
-        "-1.2, 0.01, 1e3, 1e3, 8",
-        "3.1, 250, 0, 7, 3",
-    })
-    void rigidMotionWithScaleCommutesWithRefine(double angle, double scale, double tx, double ty,
-            int levels) {
-        double[][] points = wiggle(12);
-        double cos = scale * Math.cos(angle);
-        double sin = scale * Math.sin(angle);
-        double[][] moved = new double[points.length][];
-        for (int i = 0; i < points.length; i++) {
-            moved[i] = move(points[i], cos, sin, tx, ty);
-        }
-        double[][] refined = Subdivision.refine(points, levels);
-        double[][] refinedMoved = Subdivision.refine(moved, levels);
-        double size = Math.abs(tx) + Math.abs(ty) + scale * 20;
-        for (int k = 0; k < refined.length; k++) {
-            assertArrayEquals(move(refined[k], cos, sin, tx, ty), refinedMoved[k],
-                    ROUND_OFF * size);
-        }
-    }
-
-    /** Scaling by 2^k is exact, and so is every step inside: bit for bit, at 1e200 or 1e-200. */
-    @ParameterizedTest
-    @ValueSource(ints = {-664, -100, 1, 100, 664})
-    void scalingByAPowerOfTwoCommutesExactly(int exponent) {
-        double[][] points = wiggle(7);
-        double[][] scaled = new double[points.length][];
-        for (int i = 0; i < points.length; i++) {
-            scaled[i] = new double[] {
-                Math.scalb(points[i][0], exponent), Math.scalb(points[i][1], exponent)};
-        }
-        double[][] refined = Subdivision.refine(points, 6);
-        double[][] refinedScaled = Subdivision.refine(scaled, 6);
-        for (int k = 0; k < refined.length; k++) {
-            assertEquals(Math.scalb(refined[k][0], exponent), refinedScaled[k][0], 0);
-            assertEquals(Math.scalb(refined[k][1], exponent), refinedScaled[k][1], 0);
-        }
-    }
-
-    /** A double click repeats a point: the repeats merge, and the result is that of the rest. */
-    @ParameterizedTest
-    @CsvSource({
-        "0 0; 0 0; 10 0; 20 5, 0 0; 10 0; 20 5",
-        "0 0; 10 0; 10 0; 10 0; 20 5; 20 5, 0 0; 10 0; 20 5",
-        "0 1; -0 1; 5 5; 0 1; 0 1, 0 1; 5 5; 0 1",   // 0.0 and -0.0 are one place
-        "7 7; 7 7; 7 7, 7 7",
-    })
-    void repeatedClicksAreMerged(String clicks, String distinct) {
-        for (int levels = 0; levels <= Subdivision.MAX_LEVELS; levels++) {
-            double[][] refined = Subdivision.refine(parse(clicks), levels);
-            assertArrayEquals(Subdivision.refine(parse(distinct), levels), refined);
-            assertEquals((parse(distinct).length - 1) * (1 << levels) + 1, refined.length);
-            for (double[] p : refined) {
-                assertTrue(Double.isFinite(p[0]) && Double.isFinite(p[1]), "finite at " + levels);
-            }
-        }
-    }
-
-    /**
-     * Distinct points that are nearly repeated: a step of 1e-11 after one of 1e6 vanishes in
-     * t = 1e6 + 1e-11, and a step of 1e-310 next to steps of 1 would get weights near 1e310.
-     * Neither may break Neville or give NaN; the points stay (they are not equal).
-     */
-    @ParameterizedTest
-    @CsvSource({
-        "0 0; 1e6 0; 1e6 1e-11; 2e6 0; 3e6 1",
-        "0 0; 1e-310 0; 1 1; 2 0; 3 1",   // the tiny edge before an edge
-        "3 1; 2 0; 1 1; 1e-310 0; 0 0",   // the tiny edge after an edge
-    })
-    void nearlyRepeatedPointsStillGiveFinitePoints(String nearRepeats) {
-        double[][] points = parse(nearRepeats);
-        double[][] refined = Subdivision.refine(points, 4);
-        assertEquals(4 * 16 + 1, refined.length);
-        for (int k = 0; k < refined.length; k++) {
-            assertTrue(Double.isFinite(refined[k][0]) && Double.isFinite(refined[k][1]),
-                    "point " + k);
-        }
-        for (int i = 0; i < points.length; i++) {
-            assertArrayEquals(points[i], refined[16 * i]);
-        }
-    }
-
-    @Test
-    void noPointsGiveNoneAndOnePointGivesACopyOfIt() {
-        assertEquals(0, Subdivision.refine(new double[0][], 3).length);
-        double[] only = {4, -2, 1};
-        for (int levels = 0; levels <= Subdivision.MAX_LEVELS; levels++) {
-            double[][] refined = Subdivision.refine(new double[][] {only}, levels);
-            assertArrayEquals(new double[][] {{4, -2, 1}}, refined);
-            assertNotSame(only, refined[0]);
-        }
-    }
-
-    @Test
-    void inputsAreNotModifiedNorShared() {
-        double[][] points = parse("0 0; 0 0; 3 4; 6 0; 9 4");
-        double[][] before = parse("0 0; 0 0; 3 4; 6 0; 9 4");
-        double[][] refined = Subdivision.refine(points, 3);
-        assertArrayEquals(before, points);
-        refined[0][0] = 99;
-        refined[refined.length - 1][1] = 99;
-        assertArrayEquals(before, points);
-        assertNotSame(points[0], Subdivision.refine(points, 0)[0]);
-    }
-
-    @ParameterizedTest
-    @ValueSource(ints = {-1, Subdivision.MAX_LEVELS + 1, Integer.MIN_VALUE, Integer.MAX_VALUE})
-    void levelsOutOfRangeAreRefused(int levels) {
-        String message = refused(wiggle(3), levels);
-        assertTrue(message.contains("levels is " + levels) && message.contains("8"), message);
-    }
-
-    @Test
-    void missingOrMisshapenPointsAreRefused() {
-        assertTrue(refused(null, 1).contains("points is null"));
-        assertTrue(refused(new double[][] {{1, 2}, null}, 1).contains("point 1 is null"));
-        assertTrue(refused(new double[][] {{}}, 1).contains("point 0 has no coordinates"));
-        String mixed = refused(new double[][] {{1, 2}, {3, 4}, {5, 6, 7}}, 1);
-        assertTrue(mixed.contains("point 2 has 3 coordinates but point 0 has 2"), mixed);
-    }
-
-    @ParameterizedTest
-    @CsvSource({"0, 0, NaN", "2, 1, Infinity", "3, 0, -Infinity"})
-    void nonFiniteCoordinatesAreRefusedByPlace(int point, int coordinate, double bad) {
-        double[][] points = wiggle(4);
-        points[point][coordinate] = bad;
-        String message = refused(points, 2);
-        assertTrue(message.contains("point " + point + ", coordinate " + coordinate)
-                && message.contains(String.valueOf(bad)), message);
-    }
-
-    private static String refused(double[][] points, int levels) {
-        return assertThrows(IllegalArgumentException.class,
-                () -> Subdivision.refine(points, levels)).getMessage();
-    }
-
-    /** m distinct points of a wavy, unevenly spaced polyline. */
-    private static double[][] wiggle(int m) {
-        double[][] points = new double[m][];
-        for (int k = 0; k < m; k++) {
-            points[k] = new double[] {k * 1.7 + Math.sin(k), 3 * Math.cos(1.3 * k)};
-        }
-        return points;
-    }
-
-    /** "x y; x y; ..." as points. */
-    private static double[][] parse(String points) {
-        String[] rows = points.split(";");
-        double[][] parsed = new double[rows.length][];
-        for (int i = 0; i < rows.length; i++) {
-            String[] xy = rows[i].trim().split(" ");
-            parsed[i] = new double[] {Double.parseDouble(xy[0]), Double.parseDouble(xy[1])};
-        }
-        return parsed;
-    }
-
-    private static double[] move(double[] p, double cos, double sin, double tx, double ty) {
-        return new double[] {cos * p[0] - sin * p[1] + tx, sin * p[0] + cos * p[1] + ty};
     }
 }
