@@ -50,9 +50,9 @@ class SubdivisionRangeTest {
      */
     @ParameterizedTest
     @CsvSource({
-        "-0x1.fffffffffffffp23 0; 0x1.fffffffffffffp23 0; 0x1.fffffffffffffp23 0x1.fffffffffffffp23",
+        "-0x1.fffffffffffffp23 0; 0x1.fffffffffffffp23 0; 0 0x1.fffffffffffffp23",  // ±MAX
         "0 0; 0x1p23 0x1p23; 0x1p23 -0x1p23; 0 0x1p23; -0x1p23 -0x1p23",
-        "0 0; 1 0x1.fffffffffffffp23; 2 0x1.fffffffffffffp23; 3 0",   // UNIFORM: 18/16 MAX
+        "0 0; 1 0x1.fffffffffffffp23; 2 0x1.fffffffffffffp23; 3 0",  // UNIFORM: 18/16 MAX
         "0x1p23; -0x1p23; 0x1p23; -0x1p23",
         "1e-300 0x1p23; 0x1p-30 -0x1p23; 1 0",   // a tiny coordinate beside huge ones
     })
