@@ -23,8 +23,6 @@ final class JSpline implements Refinement.Round {
     @Override
     public void insertMidpoints(double[][] curve, int step) {
         int last = (curve.length - 1) / step;
-        // with two vertices there is no inner one, no D: the segment stays straight
-        boolean straight = last < 2;
         for (int j = 1; j < last; j++) {
             double[] before = curve[(j - 1) * step];
             double[] vertex = curve[j * step];
@@ -37,13 +35,14 @@ final class JSpline implements Refinement.Round {
         for (int j = 0; j < last; j++) {
             double[] start = curve[j * step];
             double[] end = curve[(j + 1) * step];
-            // D_0 = D_1 and D_last = D_last-1: the end vertices borrow their neighbour's D
+            // D_0 = D_1 and D_last = D_last-1: the end vertices borrow their neighbour's D. Two
+            // vertices have no D: then both name slots still 0 (two points start with this one
+            // round of one edge, before any D is written), and the segment stays straight.
             int startD = Math.max(j, 1) * dimension;
             int endD = Math.min(j + 1, last - 1) * dimension;
             double[] midpoint = new double[dimension];
             for (int d = 0; d < dimension; d++) {
-                double bend = straight ? 0
-                        : (displacements[startD + d] + displacements[endD + d]) / 2;
+                double bend = (displacements[startD + d] + displacements[endD + d]) / 2;
                 midpoint[d] = (start[d] + end[d]) / 2 - (1 - s) * bend;
             }
             curve[j * step + step / 2] = midpoint;

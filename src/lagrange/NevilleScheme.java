@@ -55,10 +55,11 @@ final class NevilleScheme implements Refinement.Round {
                 curve[newIndex] = combine(MIDPOINT_WEIGHTS, curve, e, step);
                 continue;
             }
-            if (first < e && steps[first] <= negligible) {
+            // edge e is not negligible, so these drop only a neighbour beyond it
+            if (steps[first] <= negligible) {
                 first++;
             }
-            if (last > e + 1 && steps[last - 1] <= negligible) {
+            if (steps[last - 1] <= negligible) {
                 last--;
             }
             double[] ts = parameters[last - first + 1]; // ts[0] stays 0, the first neighbour's

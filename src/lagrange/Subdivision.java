@@ -28,8 +28,9 @@ public final class Subdivision {
         /** Steps of the edge's Euclidean length, the lecture's choice. */
         CHORDAL,
         /**
-         * Steps of the square root of the edge length (Yuksel, Schaefer and Keyser, "Parameterization
-         * and applications of Catmull-Rom curves", CAD 2011): no cusps or loops within an edge.
+         * Steps of the square root of the edge length (Yuksel, Schaefer and Keyser,
+         * "Parameterization and applications of Catmull-Rom curves", CAD 2011), the choice that
+         * keeps Catmull-Rom curves free of cusps and self-intersections within an edge.
          */
         CENTRIPETAL
     }

@@ -97,6 +97,16 @@ class JSplineTest {
         }
     }
 
+    /** The end vertices stay to the bit, the sign of a zero included, for any s. */
+    @ParameterizedTest
+    @ValueSource(doubles = {0, 1, 1.5, -0.5})
+    void theEndsStayToTheBit(double s) {
+        double[][] points = parse("-0 -0; 3 7; 8 -2; 12 9; 0.1 -0");
+        double[][] refined = Subdivision.jSpline(points, 5, s);
+        assertArrayEquals(points[0], refined[0]);
+        assertArrayEquals(points[4], refined[refined.length - 1]);
+    }
+
     /** Two points have no inner vertex and no D: their segment, cut evenly, for every s. */
     @ParameterizedTest
     @CsvSource({"0, 3", "1, 5", "1.5, 8", "-7, 2", "100, 4"})

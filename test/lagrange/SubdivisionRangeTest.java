@@ -89,6 +89,26 @@ class SubdivisionRangeTest {
         }
     }
 
+    /**
+     * Huge coordinates are refined scaled down by a power of two, which rounds a subnormal one
+     * beside them: the points a scheme keeps come back as given all the same.
+     */
+    @Test
+    void tinyCoordinatesBesideHugeOnesAreKeptAsGiven() {
+        double[][] points = {{MAX, Double.MIN_VALUE}, {-MAX, 1e-310}, {0, -3e-320}, {1, 5e-324}};
+        for (Scheme scheme : Scheme.values()) {
+            double[][] refined = scheme.refine(points, 2);
+            for (int i = 0; i < points.length; i++) {
+                if (scheme.interpolates() || i == 0 || i == points.length - 1) {
+                    assertArrayEquals(points[i], refined[4 * i], scheme + ", point " + i);
+                }
+            }
+            for (double[] point : refined) {
+                assertEquals(0, point[1], 1e-300, scheme.toString());
+            }
+        }
+    }
+
     /** The four-point scheme overshoots: 0, MAX, MAX, 0 would need 18/16 MAX between the two. */
     @Test
     void anOvershootBeyondTheRangeIsRefusedByPlace() {
