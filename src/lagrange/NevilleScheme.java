@@ -11,7 +11,7 @@ import lagrange.Subdivision.Parametrization;
 final class NevilleScheme implements Refinement.Round {
 
     /**
-     * A parameter step shorter than this fraction of its neighbours' span counts as a repeated
+     * A parameter step of at most this fraction of its neighbours' span counts as a repeated
      * point: a neighbour behind it would be a near-double node with weights near 1/fraction,
      * amplifying round-off without bound, so it is left out; such an edge itself gets its plain
      * midpoint. No edge a user draws is this short; it keeps the output finite in any case.

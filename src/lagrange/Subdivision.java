@@ -56,7 +56,7 @@ public final class Subdivision {
      * the class comment) with the parameter steps of {@code parametrization}. Consecutive equal
      * points (a double click) are first merged into one; then m points become
      * (m-1) * 2^levels + 1, with point i unchanged at index i * 2^levels. No points give none,
-     * one point gives a copy of it. Where an edge is shorter than 2^-40 of its neighbours' span,
+     * one point gives a copy of it. Where an edge is at most 2^-40 of its neighbours' span,
      * the neighbour behind it is left out (it would be a near-double node with weights without
      * bound) and the edge itself gets its midpoint; lengths and parameters are scaled by powers
      * of two, so coordinates near 1e300 or 1e-300 work as well as pixels.

@@ -73,6 +73,9 @@ class SubdivisionInputTest {
         "-0x1p-50 0; 0 0; 0 3; 4 3; 4 8, 1, 1, 3 4",   // P0 dropped behind the first edge
         "4 8; 4 3; 0 3; 0 0; -0x1p-50 0, 2, 1, 4 3",   // P4 dropped behind the last edge
         "0 0; 0 3; 0x1p-50 3; 3 3; 3 7, 0, 0, 3",      // P2 dropped: P0, P1 alone, a line
+        // an edge of exactly 2^-40 of the span, 1 of 1 + 2^39 + (2^39 - 1), is negligible too
+        "0 0; 1 0; 1 0x1p39; 0x1p39 0x1p39, 1, 1, 549755813888 549755813887",
+        "0x1p39 0x1p39; 1 0x1p39; 1 0; 0 0, 1, 0, 549755813887 549755813888",
     })
     void theNeighbourBehindANegligibleEdgeIsLeftOut(String polyline, int edge, int first,
             String tSteps) {
@@ -92,6 +95,13 @@ class SubdivisionInputTest {
                         refined[2 * e + 1], "the negligible edge " + e);
             }
         }
+    }
+
+    /** An edge of exactly 2^-40 of its span, 1 of 1 + (2^40 - 1), gets its plain midpoint. */
+    @Test
+    void anEdgeOfExactlyTheNegligibleLengthGetsItsMidpoint() {
+        double[][] points = parse("0 0; 1 0; 1 1099511627775");
+        assertArrayEquals(new double[] {1.0 / 2, 0}, Subdivision.refine(points, 1)[1]);
     }
 
     @ParameterizedTest

@@ -109,6 +109,19 @@ class SubdivisionRangeTest {
         }
     }
 
+    /**
+     * Up to 2^959 (= 2^(1023 - 64)) nothing is scaled: subnormal coordinates beside one of that
+     * size keep their exact weights. Multiples of 16 MIN_VALUE make the sixteenths exact.
+     */
+    @Test
+    void coordinatesUpTo2To959AreRefinedAsTheyAre() {
+        double tiny = 16 * Double.MIN_VALUE;
+        double[][] points = {{0, 0}, {0x1p959, 3 * tiny}, {0, 5 * tiny}, {0x1p959, -7 * tiny}};
+        double[][] refined = Subdivision.refine(points, 1, Parametrization.UNIFORM);
+        // the middle edge: (-P0 + 9 P1 + 9 P2 - P3) / 16, y = (27 + 45 + 7) tiny / 16
+        assertEquals(79 * Double.MIN_VALUE, refined[3][1], 0);
+    }
+
     /** The four-point scheme overshoots: 0, MAX, MAX, 0 would need 18/16 MAX between the two. */
     @Test
     void anOvershootBeyondTheRangeIsRefusedByPlace() {
