@@ -18,9 +18,9 @@ final class Refinement {
      * Inputs whose largest coordinate passes 2^(1023 - HEADROOM) are refined scaled down by
      * 2^-HEADROOM (exactly, but for subnormal coordinates) and scaled back; smaller ones as they
      * are. Inside, lengths grow up to 2 sqrt(dimension) times the coordinates, three of them are
-     * summed, and a weight next to an edge just above the negligible length reaches about 2^41:
-     * 2^64 leaves room for all of it, so that only a curve that truly leaves the double range
-     * overflows.
+     * summed, and a weight next to an edge just above the negligible length stays below 2^40
+     * (2^37 was measured): 2^64 leaves room for all of it, so that only a curve that truly leaves
+     * the double range overflows.
      */
     private static final int HEADROOM = 64;
 
