@@ -51,7 +51,7 @@ public final class Neville {
      *     value overflows the double range
      */
     public static double lerp(double t, double t0, double p0, double t1, double p1) {
-        Validation.requireFinite(t, "t");
+        // t is checked, by that name, in iterative
         Validation.requireFinite(t0, "t0");
         Validation.requireFinite(p0, "p0");
         Validation.requireFinite(t1, "t1");

@@ -1,8 +1,9 @@
 package lagrange;
 
 /**
- * A number kept as {@code mantissa * 2^exponent}, the mantissa a double that is 0 or of magnitude
- * in [1, 2), the exponent an int: the slow path of {@link ScaledTableau} and {@link LagrangeWeights},
+ * A number kept as {@code mantissa * 2^exponent}, the mantissa a double of magnitude in [1, 2)
+ * (down to 2^-51 for a subnormal given to {@link #of}, which is exact all the same), the exponent
+ * an int: the slow path of {@link ScaledTableau} and {@link LagrangeWeights},
  * taken only where a double would overflow or underflow on the way to a result that fits.
  *
  * <p>Each operation is one double operation on the mantissas followed by an exact rescaling by a
@@ -11,11 +12,12 @@ package lagrange;
  */
 record ScaledDouble(double mantissa, int exponent) {
 
-    static final ScaledDouble ZERO = new ScaledDouble(0, 0);
+    /**
+     * Zero, with an exponent below any other's, so that aligning a sum on the larger exponent
+     * never shrinks the other term; half the int range leaves room for sums of exponents.
+     */
+    static final ScaledDouble ZERO = new ScaledDouble(0, Integer.MIN_VALUE / 2);
     static final ScaledDouble ONE = new ScaledDouble(1, 0);
-
-    /** Lifts a subnormal into the normal range before its exponent is read: 2^54 > 2^52. */
-    private static final int SUBNORMAL_LIFT = 54;
 
     static ScaledDouble of(double x) {
         return normalized(x, 0);
@@ -38,22 +40,13 @@ record ScaledDouble(double mantissa, int exponent) {
         if (x == 0) {
             return ZERO;
         }
+        // for a subnormal x, k is Double.MIN_EXPONENT - 1 and the mantissa below 1, still exact:
+        // products and quotients of two mantissas then stay far inside the normal range
         int k = Math.getExponent(x);
-        if (k < Double.MIN_EXPONENT) {
-            x = Math.scalb(x, SUBNORMAL_LIFT);
-            exponent -= SUBNORMAL_LIFT;
-            k = Math.getExponent(x);
-        }
         return new ScaledDouble(Math.scalb(x, -k), exponent + k);
     }
 
     ScaledDouble plus(ScaledDouble other) {
-        if (mantissa == 0) {
-            return other;
-        }
-        if (other.mantissa == 0) {
-            return this;
-        }
         // aligned on the larger exponent: the smaller term shrinks, and only bits far below the
         // sum's last place can fall off, so the one rounding is that of the double sum
         int e = Math.max(exponent, other.exponent);

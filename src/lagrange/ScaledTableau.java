@@ -46,7 +46,7 @@ final class ScaledTableau {
         for (int j = 1; j < n; j++) {
             ScaledDouble[] below = tableau[j - 1];
             tableau[j] = new ScaledDouble[n - j];
-            for (int i = 0; i < n - j; i++) {
+            for (int i = 0; i < tableau[j].length; i++) {
                 tableau[j][i] = blend(below[i], below[i + 1], t, ts[i], ts[i + j]);
             }
         }

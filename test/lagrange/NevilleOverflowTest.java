@@ -79,6 +79,48 @@ class NevilleOverflowTest {
         assertEquals(t, Neville.lerp(t, 0, 0, h, h), 0);
     }
 
+    @ParameterizedTest(name = "t = 2^{0}")
+    @CsvSource({"-40", "-1074", "0", "-2"})
+    void subnormalNodesWithNormalValuesGiveTheExactValue(int exponent) {
+        // P(t) = 2^74 t through (0, 0), (2^-1074, 2^-1000), (2^-1073, 2^-999): s overflows for t = 1
+        double[] ts = {0, Double.MIN_VALUE, 2 * Double.MIN_VALUE};
+        double[] ps = {0, Math.scalb(1.0, -1000), Math.scalb(1.0, -999)};
+        double t = Math.scalb(1.0, exponent);
+        assertEveryWay(Math.scalb(t, 74), ts, ps, t, 0);
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @CsvSource(delimiter = ';', value = {
+        "values near MAX; 0 1 2; 1.7976931348623157E308 -1.7976931348623157E308 1.7976931348623157E308",
+        "subnormal nodes, values near MAX; 0 4.9E-324 1.0E-323; 0.5 1.7976931348623157E308 -1.7976931348623157E308",
+        "nodes near MAX; -1.7976931348623157E308 0 1.7976931348623157E308; 1e-300 5 -1.7976931348623157E308",
+        "both; -1.7976931348623157E308 4.9E-324 1.7976931348623157E308; 0.25 -1.7976931348623157E308 1.7976931348623157E308"
+    })
+    void theSlowPathTooPassesExactlyThroughEveryConstraint(String problem, String nodes, String values) {
+        double[] ts = NevilleTest.numbers(nodes);
+        double[] ps = NevilleTest.numbers(values);
+        double[] out = new double[ts.length];
+        for (Method method : Method.values()) {
+            Neville.sample(method, ts, ps, ts, out);
+            assertArrayEquals(ps, out, 0, method.label());
+        }
+        for (int k = 0; k < ts.length; k++) {
+            assertEquals(ps[k], Neville.recursive(ts, ps, ts[k]), 0);
+            assertEquals(ps[k], Neville.iterative(ts, ps, ts[k]), 0);
+        }
+        // (the tableau's other runs, extrapolated to ts[k], may be beyond the double range)
+    }
+
+    @Test
+    void halfwayTheBlendIsTakenFromItsFirstEnd() {
+        // s = 1/2 is blended as a + s (b - a), as documented: with a = 1, b = -2^-53 the difference
+        // -1 - 2^-53 rounds to -1 and gives 1/2; from b's end, b - (1 - s)(b - a), 1/2 - 2^-54
+        double b = -Math.scalb(1.0, -53);
+        assertEquals(0.5, Neville.lerp(0.5, 0, 1, 1, b), 0);
+        // and so on the slow path, where nodes +-MAX have a span beyond the double range
+        assertEquals(0.5, Neville.lerp(0, -MAX, 1, MAX, b), 0);
+    }
+
     @Test
     void nodes1eMinus300ApartGiveTheExactValueToRoundOff() {
         double[] ts = {0, 1e-300, 2e-300};
@@ -161,6 +203,14 @@ class NevilleOverflowTest {
         assertWeightsExact(ts, -3e299);
         // in exact decimals -1/8, 3/4, 3/8: the doubles differ from 10^300 by far less than ulps
         assertArrayEquals(new double[] {-1.0 / 8, 3.0 / 4, 3.0 / 8}, Neville.weights(ts, 5e299), 4 * ROUNDING);
+    }
+
+    @Test
+    void weightsAreCorrectWhereOnlyOneOfTheirProductsOverflows() {
+        // numerators about t^2 = 1e320, denominators about 1e20: weights near 5e299
+        assertWeightsExact(new double[] {0, 1e10, 2e10}, 1e160);
+        // numerators about 1e200, denominators about 2e400: weights near 5e-201
+        assertWeightsExact(new double[] {-1e200, 0, 1e200}, 1);
     }
 
     @Test

@@ -163,6 +163,12 @@ class NevilleTest {
                 new double[] {1, 2}, new double[] {1, 2}, new double[1], null));
     }
 
+    @Test
+    void methodsAreLabelledForUsers() {
+        assertEquals("recursive", Method.RECURSIVE.label());
+        assertEquals("iterative", Method.ITERATIVE.label());
+    }
+
     private static void assertMessage(String expected, Runnable call) {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, call::run);
         assertTrue(e.getMessage().contains(expected), e.getMessage());
