@@ -38,6 +38,41 @@ public final class Validation {
         requireFinite(ps, "ps");
     }
 
+    static void requireMethod(Neville.Method method) {
+        if (method == null) {
+            throw new IllegalArgumentException("method is null: choose Method.RECURSIVE or Method.ITERATIVE");
+        }
+    }
+
+    /** The recursion's 2^n - 1 calls stay within {@link Neville#MAX_RECURSIVE_NODES} nodes. */
+    static void requireRecursiveSize(int n) {
+        if (n > Neville.MAX_RECURSIVE_NODES) {
+            throw new IllegalArgumentException("the recursive method would make 2^" + n + " - 1 calls for "
+                    + n + " nodes; it takes at most MAX_RECURSIVE_NODES = " + Neville.MAX_RECURSIVE_NODES
+                    + ": use iterative, O(n^2), for the same value");
+        }
+    }
+
+    /**
+     * Parameters {@code at}, finite, and a separate {@code out} with a place for each: out may
+     * be at itself (each parameter is read before its sample is written) but not ts or ps, which
+     * would be overwritten while still in use.
+     */
+    static void requireSamples(double[] at, double[] out, double[] ts, double[] ps) {
+        if (at == null || out == null) {
+            throw new IllegalArgumentException((at == null ? "at" : "out") + " is null");
+        }
+        requireFinite(at, "at");
+        if (out.length < at.length) {
+            throw new IllegalArgumentException(
+                    "out has " + out.length + " places for " + at.length + " samples");
+        }
+        if (out == ts || out == ps) {
+            throw new IllegalArgumentException("out is the same array as " + (out == ts ? "ts" : "ps")
+                    + ": writing the samples would change the constraints while they are in use");
+        }
+    }
+
     /**
      * Every element finite, the message naming the first that is not, e.g. "at[3]". The name is
      * put together only then: a plot checks 600 parameters, and builds no string for them.
@@ -48,6 +83,13 @@ public final class Validation {
                 requireFinite(xs[i], name + "[" + i + "]");
             }
         }
+    }
+
+    /** The exception saying that the named value at t is too large for a double. */
+    static IllegalArgumentException overflow(String name, double t) {
+        return new IllegalArgumentException(name + " at t = " + t
+                + " overflows the double range: its magnitude exceeds Double.MAX_VALUE ("
+                + Double.MAX_VALUE + ")");
     }
 
     public static void requireFinite(double x, String name) {
