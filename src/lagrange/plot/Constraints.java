@@ -18,6 +18,8 @@ final class Constraints {
     private final double[] ys = new double[MAX];
     private int count;
     private int n;
+    /** Counts the changes, so that what is computed from the constraints knows when to compute again. */
+    private int edits;
 
     /** The given constraints, all in use, each clamped into {@code area}. */
     Constraints(Area area, double[] ts, double[] ys) {
@@ -32,6 +34,20 @@ final class Constraints {
 
     int n() {
         return n;
+    }
+
+    /** Grows with every change of a constraint or of n: equal counts mean equal constraints. */
+    int edits() {
+        return edits;
+    }
+
+    Area area() {
+        return area;
+    }
+
+    /** The height halfway down the area, which splits it into an upper and a lower half. */
+    double middleY() {
+        return (area.top() + area.bottom()) / 2;
     }
 
     int count() {
@@ -55,15 +71,35 @@ final class Constraints {
         return Arrays.copyOf(ys, n);
     }
 
-    /** Moves constraint i to (t, y), clamped into the area. */
+    /**
+     * Moves constraint i to (t, y), clamped into the area. A point pushed against the left or
+     * right edge stops a pixel short of any other point already there, so that the two keep
+     * distinct t and the curve stays; only a point let go exactly on another's t removes it.
+     */
     void move(int i, double t, double y) {
-        ts[i] = area.clampX(t);
+        double clamped = area.clampX(t);
+        double inward = clamped > t ? 1 : clamped < t ? -1 : 0;
+        while (inward != 0 && takenByAnother(i, clamped) && area.contains(clamped + inward, area.top(), 0)) {
+            clamped += inward;
+        }
+        ts[i] = clamped;
         ys[i] = area.clampY(y);
+        edits++;
+    }
+
+    private boolean takenByAnother(int i, double t) {
+        for (int k = 0; k < count; k++) {
+            if (k != i && ts[k] == t) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** Puts the first {@code wanted} constraints in use, at least 1 and at most all. */
     void use(int wanted) {
         n = Math.max(1, Math.min(wanted, count));
+        edits++;
     }
 
     /**
@@ -83,6 +119,7 @@ final class Constraints {
         ts[count] = clamped;
         ys[count++] = area.clampY(y);
         n = count;
+        edits++;
         return "";
     }
 

@@ -21,6 +21,7 @@ public final class FunctionPlot implements Mode {
     private static final double[] LECTURE_YS = {500, 300, 200, 400, 300};
 
     private final Constraints constraints;
+    private final Pyramid pyramid;
     private final Grab grab = new Grab();
     private int selected = -1;
     private Method method = Method.RECURSIVE;
@@ -50,6 +51,7 @@ public final class FunctionPlot implements Mode {
         this.columns = new double[columns];
         Arrays.setAll(this.columns, x -> x);
         curve = new double[columns];
+        pyramid = new Pyramid(constraints, this.columns);
     }
 
     @Override
@@ -59,8 +61,8 @@ public final class FunctionPlot implements Mode {
 
     @Override
     public String help() {
-        return "press + drag: move the nearest point   0-9: select a point   r / i: recursive / iterative\n"
-                + ", / .: fewer / more points   p: snap picture   TAB: next mode";
+        return "drag a point   0-9: select   r / i: recursive / iterative   , / .: fewer / more points (. at the mouse)\n"
+                + "v: Neville's pyramid   LEFT / RIGHT: move its probe t*   UP / DOWN: its level";
     }
 
     @Override
@@ -88,9 +90,12 @@ public final class FunctionPlot implements Mode {
         notice = "";
         if (key >= '0' && key <= '9') {
             select(key - '0');
-        } else if (key == 'r' || key == 'i') {
-            method = key == 'r' ? Method.RECURSIVE : Method.ITERATIVE;
+        } else if (key == 'r' || key == 'R' || key == 'i' || key == 'I') {
+            // Shift and Caps Lock give the upper case, which means nothing else here
+            method = Character.toLowerCase(key) == 'r' ? Method.RECURSIVE : Method.ITERATIVE;
             stale = true;
+        } else if (key == 'v') {
+            pyramid.toggle();
         } else if (key == ',') {
             if (constraints.n() == 1) {
                 notice = "at least one point: through one point the polynomial is a constant";
@@ -101,12 +106,23 @@ public final class FunctionPlot implements Mode {
         }
     }
 
+    @Override
+    public void arrow(Arrow arrow) {
+        notice = pyramid.isShown() ? pyramid.arrow(arrow)
+                : "the arrows move the probe and the level of Neville's pyramid: press v to show it";
+    }
+
+    @Override
+    public void hover(double x, double y) {
+        pyramid.hover(x);
+    }
+
     private void select(int digit) {
         if (digit < constraints.n()) {
             selected = digit;
             grab.end(); // the drag goes on moving nothing, not the point just selected
         } else {
-            notice = "there is no point " + digit + ": points 0.." + (constraints.n() - 1) + " are in use";
+            notice = "no point " + digit + ": they are numbered 0 to " + (constraints.n() - 1);
         }
     }
 
@@ -165,6 +181,16 @@ public final class FunctionPlot implements Mode {
     /** How many constraints there are, in use or hidden. */
     public int count() {
         return constraints.count();
+    }
+
+    /** The area the constraints stay in. */
+    public Area area() {
+        return constraints.area();
+    }
+
+    /** Neville's pyramid over this plot's constraints, shown or not ('v'). */
+    public Pyramid pyramid() {
+        return pyramid;
     }
 
     /** The selected constraint, or -1 if none is. */

@@ -1,13 +1,19 @@
 package lagrange.sketch;
 
 import lagrange.Neville.Method;
+import lagrange.mode.Area;
 import lagrange.mode.Mode;
 import lagrange.plot.FunctionPlot;
+import lagrange.plot.ProbeValues;
+import lagrange.plot.Pyramid;
 import processing.core.PGraphics;
 import processing.data.JSONArray;
 import processing.data.JSONObject;
 
-/** Draws Part A: the polynomial, red when recursive and green when iterative, and its constraints. */
+/**
+ * Draws Part A: the polynomial, red when recursive and green when iterative, and its constraints;
+ * with 'v', Neville's pyramid over them ({@link PyramidCurves}, {@link PyramidPanel}).
+ */
 final class FunctionPlotView implements View {
 
     static final int RECURSIVE_COLOUR = 0xFFE00000;
@@ -33,18 +39,52 @@ final class FunctionPlotView implements View {
 
     @Override
     public void draw(PGraphics g) {
+        Pyramid pyramid = plot.pyramid();
+        boolean withPyramid = pyramid.isShown() && pyramid.hasPolynomial();
+        if (withPyramid) {
+            PyramidCurves.drawCurves(g, pyramid, plot.n());
+        }
         double[] curve = plot.curve();
         if (curve != null) {
             g.noFill();
             g.stroke(colour(plot.method()));
             g.strokeWeight(CURVE_WEIGHT);
-            g.beginShape();
-            for (int x = 0; x < curve.length; x++) {
-                g.vertex(x, onCanvas(curve[x], g.height));
-            }
-            g.endShape();
+            polyline(g, curve);
+        }
+        if (pyramid.isShown()) {
+            drawPyramid(g, pyramid, withPyramid);
         }
         drawConstraints(g);
+    }
+
+    /**
+     * The probe, the dots at t* and the panel, on the half of the area that the selected point
+     * leaves free; the disks come after, so no point is ever hidden by the panel.
+     */
+    private void drawPyramid(PGraphics g, Pyramid pyramid, boolean withValues) {
+        Area area = plot.area();
+        float top = (float) area.top() - NumberedDisk.DIAMETER / 2;
+        float bottom = (float) area.bottom() + NumberedDisk.DIAMETER / 2;
+        boolean above = pyramid.panelAbove(plot.selected());
+        g.textFont(fonts.text);
+        PyramidCurves.drawProbe(g, pyramid, top, bottom, above);
+        if (!withValues) {
+            return;
+        }
+        ProbeValues values = pyramid.atProbe();
+        PyramidCurves.drawDots(g, values, pyramid.level(), colour(plot.method()));
+        float height = PyramidPanel.height(values.n());
+        PyramidPanel.draw(g, values, pyramid.level(), colour(plot.method()), above ? top : bottom - height);
+    }
+
+    /** The samples at columns 0, 1, 2, ... as one open polyline; stroke and weight must be set. */
+    static void polyline(PGraphics g, double[] samples) {
+        g.noFill();
+        g.beginShape();
+        for (int x = 0; x < samples.length; x++) {
+            g.vertex(x, onCanvas(samples[x], g.height));
+        }
+        g.endShape();
     }
 
     @Override
@@ -64,7 +104,7 @@ final class FunctionPlotView implements View {
      * its segment leaves the window within one column: pulling it to a height's distance keeps
      * the drawing the same and spares Java2D coordinates it rasterises slowly.
      */
-    private static float onCanvas(double y, int height) {
+    static float onCanvas(double y, int height) {
         return (float) Math.max(-height, Math.min(y, 2.0 * height));
     }
 
@@ -78,17 +118,45 @@ final class FunctionPlotView implements View {
         }
     }
 
+    /** The constraints, n, the selection (absent when none) and the method; with the pyramid, its values. */
     @Override
     public JSONObject snapshot() {
         JSONArray constraints = new JSONArray();
         for (int i = 0; i < plot.count(); i++) {
             constraints.append(new JSONObject().setDouble("t", plot.t(i)).setDouble("y", plot.y(i)));
         }
-        return new JSONObject()
+        JSONObject json = new JSONObject()
                 .setString("mode", plot.name())
                 .setJSONArray("constraints", constraints)
                 .setInt("n", plot.n())
-                .setInt("selected", plot.selected())
                 .setString("method", plot.method().label());
+        if (plot.selected() >= 0) {
+            json.setInt("selected", plot.selected());
+        }
+        Pyramid pyramid = plot.pyramid();
+        if (pyramid.isShown()) {
+            json.setDouble("probe", pyramid.probe()).setInt("level", pyramid.level());
+            if (pyramid.hasPolynomial()) {
+                ProbeValues values = pyramid.atProbe();
+                JSONArray tableau = new JSONArray();
+                JSONArray weights = new JSONArray();
+                for (double[] row : values.tableau()) {
+                    tableau.append(doubles(row));
+                }
+                for (int i = 0; i < values.n(); i++) {
+                    weights.append(values.weight(i));
+                }
+                json.setJSONArray("tableau", tableau).setJSONArray("weights", weights);
+            }
+        }
+        return json;
+    }
+
+    private static JSONArray doubles(double[] row) {
+        JSONArray array = new JSONArray();
+        for (double v : row) {
+            array.append(v);
+        }
+        return array;
     }
 }

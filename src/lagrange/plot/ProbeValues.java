@@ -1,0 +1,131 @@
+package lagrange.plot;
+
+import lagrange.Neville;
+
+/**
+ * Everything the pyramid shows at the probe's t*: Neville's tableau (the value of every run's
+ * polynomial), the weight s of each blend, the Lagrange weights w_i(t*) and their sum, and the
+ * texts the panel writes. Computed again only when the constraints or the probe changed: O(n^2),
+ * as a probe that moves needs nothing else.
+ */
+public final class ProbeValues {
+
+    private final Constraints constraints;
+    private final Probe probe;
+    private int computedAtEdits = -1;
+    private double computedAtProbe = Double.NaN;
+    /** How often the values were computed: tests check that an unchanged frame computes none. */
+    int computations;
+
+    private double[][] tableau;
+    private double[][] blends;
+    private double[] weights;
+    private double weightSum;
+    private String[][] valueTexts;
+    private String[][] blendTexts;
+    private String[] weightTexts;
+    private String[] weightFractions;
+
+    ProbeValues(Constraints constraints, Probe probe) {
+        this.constraints = constraints;
+        this.probe = probe;
+    }
+
+    /** Brings the values up to date; the constraints in use must have distinct t. */
+    ProbeValues refresh() {
+        if (computedAtEdits != constraints.edits() || computedAtProbe != probe.t()) {
+            compute();
+        }
+        return this;
+    }
+
+    private void compute() {
+        computations++;
+        double t = probe.t();
+        double[] ts = constraints.usedTs();
+        tableau = Neville.tableau(ts, constraints.usedYs(), t);
+        weights = Neville.weights(ts, t);
+        int n = ts.length;
+        weightSum = 0;
+        weightTexts = new String[n];
+        weightFractions = new String[n];
+        for (int i = 0; i < n; i++) {
+            weightSum += weights[i];
+            weightTexts[i] = ShortNumbers.decimal(weights[i]);
+            weightFractions[i] = ShortNumbers.fraction(weights[i]);
+        }
+        blends = new double[n][];
+        valueTexts = new String[n][];
+        blendTexts = new String[n][];
+        for (int j = 0; j < n; j++) {
+            blends[j] = new double[n - j];
+            valueTexts[j] = new String[n - j];
+            blendTexts[j] = new String[n - j];
+            for (int i = 0; i + j < n; i++) {
+                // row 0 blends nothing: its entries are the constraints' values themselves
+                blends[j][i] = j == 0 ? Double.NaN : (t - ts[i]) / (ts[i + j] - ts[i]);
+                valueTexts[j][i] = ShortNumbers.decimal(tableau[j][i]);
+                blendTexts[j][i] = j == 0 ? "" : ShortNumbers.fractionOrDecimal(blends[j][i]);
+            }
+        }
+        computedAtEdits = constraints.edits();
+        computedAtProbe = t;
+    }
+
+    /** The t* these values are at. */
+    public double t() {
+        return computedAtProbe;
+    }
+
+    /** How many constraints the pyramid blends: its bottom row's length. */
+    public int n() {
+        return tableau.length;
+    }
+
+    /** The value at t* of the polynomial through constraints i..i+j (Goldman's P_{i..i+j}(t*)). */
+    public double value(int j, int i) {
+        return tableau[j][i];
+    }
+
+    /** The whole tableau at t*, a copy, rows as {@link Neville#tableau} returns them. */
+    public double[][] tableau() {
+        double[][] copy = new double[tableau.length][];
+        for (int j = 0; j < copy.length; j++) {
+            copy[j] = tableau[j].clone();
+        }
+        return copy;
+    }
+
+    /** The weight s = (t* - t_i) / (t_{i+j} - t_i) with which entry (j, i) blends its parents; j >= 1. */
+    public double blend(int j, int i) {
+        return blends[j][i];
+    }
+
+    /** The Lagrange weight w_i(t*) of constraint i: P(t*) is the sum of w_i(t*) y_i. */
+    public double weight(int i) {
+        return weights[i];
+    }
+
+    /** The sum of the weights, 1 to round-off for any t*: the polynomial reproduces constants. */
+    public double weightSum() {
+        return weightSum;
+    }
+
+    public String valueText(int j, int i) {
+        return valueTexts[j][i];
+    }
+
+    /** s as a fraction when it is a small one ("1/2"), else as a short decimal; "" on row 0. */
+    public String blendText(int j, int i) {
+        return blendTexts[j][i];
+    }
+
+    public String weightText(int i) {
+        return weightTexts[i];
+    }
+
+    /** w_i(t*) as a small fraction ("-1/6"), or "" when it is none. */
+    public String weightFraction(int i) {
+        return weightFractions[i];
+    }
+}
