@@ -61,8 +61,8 @@ public final class FunctionPlot implements Mode {
 
     @Override
     public String help() {
-        return "drag a point   0-9: select   r / i: recursive / iterative   , / .: fewer / more points (. at the mouse)\n"
-                + "v: Neville's pyramid   LEFT / RIGHT: move its probe t*   UP / DOWN: its level";
+        return "drag: move a point   0-9: select   r / i: recursive / iterative   , / .: fewer / more points\n"
+                + "v: Neville's pyramid   LEFT / RIGHT: its t*   UP / DOWN: its level   (. adds at the mouse)";
     }
 
     @Override

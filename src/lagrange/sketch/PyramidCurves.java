@@ -67,7 +67,7 @@ final class PyramidCurves {
         float left = Math.max(0, Math.min(x - width / 2, g.width - width));
         float y = labelBelow ? bottom - 16 : top;
         g.noStroke();
-        g.fill(255, 230);
+        g.fill(255);
         g.rect(left, y, width, 16);
         g.fill(PROBE_COLOUR);
         g.textAlign(PConstants.CENTER, PConstants.CENTER);

@@ -69,8 +69,9 @@ final class PyramidPanel {
         g.fill(0);
         for (int i = 0; i < n; i++) {
             float x = MARGIN + slot * (i + 0.5f);
-            g.text("w" + i + " " + values.weightText(i), x, weightsTop);
-            g.text(values.weightFraction(i), x, weightsTop + LINE);
+            // the fraction beside the name, the decimal below: each line fits a tenth of the window
+            g.text(("w" + i + " " + values.weightFraction(i)).trim(), x, weightsTop);
+            g.text(values.weightText(i), x, weightsTop + LINE);
         }
     }
 

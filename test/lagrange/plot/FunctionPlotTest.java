@@ -1,6 +1,7 @@
 package lagrange.plot;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -204,5 +205,76 @@ class FunctionPlotTest {
         assertTrue(plot.curve()[250] != value, "a drag changes the curve");
         plot.curve();
         assertEquals(2, plot.computations, "two drags in one frame: one computation");
+    }
+
+    @Test
+    void upperCaseRAndIActAsLowerCase() {
+        plot.key('I', 0, 0);
+        assertEquals(Method.ITERATIVE, plot.method());
+        plot.key('R', 0, 0);
+        assertEquals(Method.RECURSIVE, plot.method());
+    }
+
+    @Test
+    void aDigitForAnUnusedPointAnswersAsTheAnimationDoes() {
+        plot.key('7', 0, 0);
+        assertEquals("no point 7: they are numbered 0 to 4", plot.message());
+        plot.key('1', 0, 0);
+        assertEquals("", plot.message(), "the next action clears it");
+    }
+
+    @Test
+    void aRefusalAndAMissingCurveAreBothSaidJoinedBySemicolon() {
+        plot.press(200, 200);
+        plot.drag(400.5, 200);
+        plot.release();
+        plot.press(400, 400);
+        plot.drag(400.5, 400);
+        plot.key('8', 0, 0);
+        assertEquals("no point 8: they are numbered 0 to 4; "
+                + "no curve: points 2 and 3 have the same t = 400.5; drag one aside", plot.message());
+    }
+
+    @Test
+    void hidingTheSelectedPointDeselectsItButHidingAnotherDoesNot() {
+        plot.key('3', 0, 0);
+        plot.key(',', 0, 0);
+        assertEquals(3, plot.selected(), "point 3 is still in use at n = 4");
+        plot.key(',', 0, 0);
+        assertEquals(-1, plot.selected(), "point 3 is hidden at n = 3");
+    }
+
+    @Test
+    void theHelpHasTwoShortLinesWithEveryKeyOfTheMode() {
+        String[] lines = plot.help().split("\n");
+        assertEquals(2, lines.length);
+        for (String line : lines) {
+            assertTrue(line.length() <= 95, line.length() + " characters: " + line);
+        }
+        for (String key : new String[] {"0-9", "r / i", ", / .", "at the mouse", "v:", "LEFT / RIGHT", "UP / DOWN"}) {
+            assertTrue(plot.help().contains(key), key);
+        }
+        assertFalse(plot.help().contains("snap") || plot.help().contains("TAB"), "the header says those for every mode");
+    }
+
+    @Test
+    void aPointDraggedOffTheSketchsAreaStopsBesidePointZeroAndTheCurveStays() {
+        FunctionPlot inArea = new FunctionPlot(600, new Area(10, 94, 590, 524));
+        inArea.press(100, 300);
+        inArea.drag(-300, 300);
+        assertEquals(11, inArea.t(1));
+        assertNotNull(inArea.curve());
+        assertEquals("", inArea.message());
+    }
+
+    @Test
+    void vAndTheArrowsLeaveTheCurveAlone() {
+        plot.curve();
+        plot.key('v', 0, 0);
+        plot.arrow(lagrange.mode.Mode.Arrow.UP);
+        plot.arrow(lagrange.mode.Mode.Arrow.RIGHT);
+        plot.hover(123, 456);
+        plot.curve();
+        assertEquals(1, plot.computations);
     }
 }
