@@ -186,4 +186,13 @@ final class RealWindow implements AutoCloseable {
             }
         }
     }
+
+    /**
+     * Types a key with the pointer left where it is (it must be in the window already): moving
+     * it, even to where it is, reaches the sketch as a pointer move, which a mode may follow.
+     */
+    void keyInPlace(String keysym) throws IOException, InterruptedException {
+        xdotool("key", keysym);
+        pause();
+    }
 }
