@@ -19,6 +19,10 @@ final class FunctionPlotView implements View {
     static final int RECURSIVE_COLOUR = 0xFFE00000;
     static final int ITERATIVE_COLOUR = 0xFF00A000;
     private static final float CURVE_WEIGHT = 2.5f;
+    /** Pixels a left-out sample may stray from the drawn chord: invisible under a stroke. */
+    private static final double TOLERANCE = 0.25;
+    /** The most columns one drawn chord replaces, which bounds the cost of finding it. */
+    private static final int MAX_RUN = 32;
 
     private final FunctionPlot plot;
     private final Fonts fonts;
@@ -77,14 +81,40 @@ final class FunctionPlotView implements View {
         PyramidPanel.draw(g, values, pyramid.level(), colour(plot.method()), above ? top : bottom - height);
     }
 
-    /** The samples at columns 0, 1, 2, ... as one open polyline; stroke and weight must be set. */
+    /**
+     * The samples at columns 0, 1, 2, ... as one open polyline; stroke and weight must be set.
+     * Java2D's cost grows with the vertices it strokes, and most columns of a smooth curve lie
+     * on a straight chord to well within a pixel: a vertex is kept only where the samples left
+     * out would stray more than {@link #TOLERANCE} from the chord drawn instead (the way
+     * {@code Polyline.simplify} thins Part B's curve), found as it is drawn, with nothing allocated.
+     */
     static void polyline(PGraphics g, double[] samples) {
         g.noFill();
         g.beginShape();
-        for (int x = 0; x < samples.length; x++) {
-            g.vertex(x, onCanvas(samples[x], g.height));
+        int last = samples.length - 1;
+        int anchor = 0;
+        g.vertex(0, onCanvas(samples[0], g.height));
+        for (int k = 2; k <= last; k++) {
+            if (k - anchor > MAX_RUN || strays(samples, anchor, k, g.height)) {
+                anchor = k - 1;
+                g.vertex(anchor, onCanvas(samples[anchor], g.height));
+            }
         }
+        g.vertex(last, onCanvas(samples[last], g.height));
         g.endShape();
+    }
+
+    /** Whether a sample strictly between columns a and b lies farther than TOLERANCE from the chord a-b. */
+    private static boolean strays(double[] samples, int a, int b, int height) {
+        double ya = onCanvas(samples[a], height);
+        double slope = (onCanvas(samples[b], height) - ya) / (b - a);
+        double across = Math.sqrt(1 + slope * slope);
+        for (int x = a + 1; x < b; x++) {
+            if (Math.abs(onCanvas(samples[x], height) - ya - slope * (x - a)) > TOLERANCE * across) {
+                return true;
+            }
+        }
+        return false;
     }
 
     @Override

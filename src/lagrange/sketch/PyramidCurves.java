@@ -41,6 +41,8 @@ final class PyramidCurves {
     static void drawCurves(PGraphics g, Pyramid pyramid, int n) {
         int level = pyramid.level();
         g.noFill();
+        // thin lines need no mitre: a bevel costs Java2D less at the sharp turns of steep runs
+        g.strokeJoin(PConstants.BEVEL);
         // level 0's polynomials are the constants y_i: the disks themselves show them
         if (level >= 2) {
             g.stroke(BELOW_COLOUR);
@@ -54,6 +56,7 @@ final class PyramidCurves {
             g.stroke(shade(i));
             FunctionPlotView.polyline(g, pyramid.curve(level, i));
         }
+        g.strokeJoin(PConstants.MITER);
     }
 
     /** The probe's line from {@code top} to {@code bottom}, with t* written at the end the panel leaves free. */

@@ -44,6 +44,8 @@ public class FrameBenchmark {
     private PGraphicsJava2D g;
     private Header header;
     private FunctionPlotView plotView;
+    private FunctionPlotView pyramidView;
+    private double[] pyramidPress;
     private SubdivisionCurveView curveView;
     private AnimationView animationView;
     /** Where the mouse pressed in each mode; dragging, it goes one pixel down and back. */
@@ -74,6 +76,7 @@ public class FrameBenchmark {
         plotPress = new double[] {plot.t(4), plot.y(4)};
         plot.press(plotPress[0], plotPress[1]);
         plotView = new FunctionPlotView(plot, fonts);
+        pyramidView = pyramidPlot(fonts);
 
         // Part B: 30 clicked points, refined MAX_LEVELS times.
         SubdivisionCurve curve = new SubdivisionCurve(Sketch.SIZE, Sketch.SIZE);
@@ -108,6 +111,26 @@ public class FrameBenchmark {
         animationView = new AnimationView(animation, fonts, Sketch.SIZE, Sketch.SIZE);
     }
 
+    /**
+     * Part A as above with Neville's pyramid shown at level 2, the level that draws the most
+     * curves (8 runs over the 9 below), the probe between points, point 4 dragged.
+     */
+    private FunctionPlotView pyramidPlot(Fonts fonts) {
+        FunctionPlot plot = new FunctionPlot(Sketch.SIZE, Sketch.SIZE);
+        for (int t = 50; plot.count() < FunctionPlot.MAX_CONSTRAINTS; t += 100) {
+            plot.key('.', t, 250);
+        }
+        plot.key('v', 0, 0);
+        plot.hover(300, 300);
+        plot.arrow(lagrange.mode.Mode.Arrow.UP);
+        if (plot.n() != FunctionPlot.MAX_CONSTRAINTS || plot.pyramid().level() != 2 || !plot.pyramid().isShown()) {
+            throw new IllegalStateException("Part A's pyramid is not shown at 10 constraints, level 2");
+        }
+        pyramidPress = new double[] {plot.t(4), plot.y(4)};
+        plot.press(pyramidPress[0], pyramidPress[1]);
+        return new FunctionPlotView(plot, fonts);
+    }
+
     private PGraphicsJava2D frame(View view, double[] press, int index) {
         dragStep = 1 - dragStep;
         view.mode().drag(press[0], press[1] + dragStep);
@@ -123,6 +146,11 @@ public class FrameBenchmark {
     @Benchmark
     public PGraphicsJava2D functionPlot() {
         return frame(plotView, plotPress, 0);
+    }
+
+    @Benchmark
+    public PGraphicsJava2D functionPlotWithPyramid() {
+        return frame(pyramidView, pyramidPress, 0);
     }
 
     @Benchmark
