@@ -23,7 +23,8 @@ final class PyramidCurves {
     };
     static final int BELOW_COLOUR = 0xFFB4B4B4;
     static final int PROBE_COLOUR = 0xFF404040;
-    private static final float RUN_WEIGHT = 1.5f;
+    /** Two pixels: thin beside the polynomial's 2.5, yet every column has a pixel wholly in the shade. */
+    private static final float RUN_WEIGHT = 2;
     private static final float BELOW_WEIGHT = 1;
     private static final float DOT = 7;
     private static final float BELOW_DOT = 5;
