@@ -7,9 +7,6 @@ package lagrange.plot;
  */
 final class Probe {
 
-    /** LEFT and RIGHT move the probe by one pixel column. */
-    static final double STEP = 1;
-
     private final double last;
     private double t;
 
@@ -28,8 +25,8 @@ final class Probe {
         t = Math.max(0, Math.min(x, last));
     }
 
-    /** One pixel right (+1) or left (-1). */
+    /** One pixel column right (+1) or left (-1). */
     void step(int direction) {
-        follow(t + direction * STEP);
+        follow(t + direction);
     }
 }

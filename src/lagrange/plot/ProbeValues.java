@@ -58,10 +58,11 @@ public final class ProbeValues {
         valueTexts = new String[n][];
         blendTexts = new String[n][];
         for (int j = 0; j < n; j++) {
-            blends[j] = new double[n - j];
-            valueTexts[j] = new String[n - j];
-            blendTexts[j] = new String[n - j];
-            for (int i = 0; i + j < n; i++) {
+            int entries = tableau[j].length;
+            blends[j] = new double[entries];
+            valueTexts[j] = new String[entries];
+            blendTexts[j] = new String[entries];
+            for (int i = 0; i < entries; i++) {
                 // row 0 blends nothing: its entries are the constraints' values themselves
                 blends[j][i] = j == 0 ? Double.NaN : (t - ts[i]) / (ts[i + j] - ts[i]);
                 valueTexts[j][i] = ShortNumbers.decimal(tableau[j][i]);

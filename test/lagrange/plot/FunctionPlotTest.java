@@ -277,4 +277,49 @@ class FunctionPlotTest {
         plot.curve();
         assertEquals(1, plot.computations);
     }
+
+    @Test
+    void theModeIsNamedAndKeepsItsArea() {
+        Area area = new Area(10, 94, 590, 524);
+        assertEquals("function plot", plot.name());
+        assertEquals(area, new FunctionPlot(600, area).area());
+    }
+
+    @Test
+    void aPlotNeedsAColumnAndOneIsEnough() {
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class, () -> new FunctionPlot(0, 600));
+        assertEquals(1, new FunctionPlot(1, Area.window(600, 600)).curve().length);
+    }
+
+    @Test
+    void onlyConstraintsThatExistHaveCoordinates() {
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class, () -> plot.t(5));
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class, () -> plot.y(-1));
+        assertEquals(300, plot.y(4));
+    }
+
+    @Test
+    void digitsZeroAndNineSelectAndTheirNeighbourCharactersDoNot() {
+        for (int k = 0; k < 5; k++) {
+            plot.key('.', 30 + 100 * k, 150);
+        }
+        plot.key('0', 0, 0);
+        assertEquals(0, plot.selected());
+        plot.key('9', 0, 0);
+        assertEquals(9, plot.selected());
+        plot.key('/', 0, 0);
+        plot.key(':', 0, 0);
+        assertEquals(9, plot.selected());
+        assertEquals("", plot.message());
+    }
+
+    @Test
+    void aPointAddedDuringADragIsNotDraggedNorIsTheOneHeld() {
+        plot.press(200, 200);
+        plot.key('.', 300, 123);
+        assertEquals(5, plot.selected());
+        plot.drag(250, 250);
+        assertEquals(200, plot.t(2));
+        assertEquals(300, plot.t(5));
+    }
 }

@@ -255,4 +255,49 @@ class PyramidTest {
         assertEquals("P0..4", Pyramid.name(4, 0));
         assertEquals("P4..9", Pyramid.name(5, 4));
     }
+
+    @Test
+    void theProbeStartsHalfwayAcrossTheColumns() {
+        assertEquals(299, pyramid.probe(), "columns 0..599");
+        assertEquals(3, new FunctionPlot(7, 600).pyramid().probe(), "columns 0..6");
+    }
+
+    @Test
+    void theBottomRowBlendsNothing() {
+        plot.hover(300, 0);
+        for (int i = 0; i < 5; i++) {
+            assertTrue(Double.isNaN(pyramid.atProbe().blend(0, i)), "entry 0, " + i);
+        }
+    }
+
+    @Test
+    void aPointOnTheMiddleCountsAsBelowItAndHiddenPointsDoNotCount() {
+        // the area's middle is y = 300, where points 1 and 4 stand
+        FunctionPlot even = new FunctionPlot(600, new lagrange.mode.Area(0, 100, 599, 500));
+        Pyramid its = even.pyramid();
+        assertFalse(its.panelAbove(1), "point 1 on the middle: the panel goes below");
+        assertTrue(its.panelAbove(-1), "only point 2 is above the middle");
+        even.key(',', 0, 0);
+        even.press(100, 300);
+        even.drag(100, 250);
+        even.release();
+        assertTrue(its.panelAbove(-1), "two of four above: a tie puts the panel above");
+        even.key('.', 0, 0);
+        even.press(590, 300);
+        even.drag(590, 120);
+        even.release();
+        even.key(',', 0, 0);
+        assertTrue(its.panelAbove(-1), "hidden point 4, above, does not count");
+    }
+
+    @Test
+    void aConstraintAtTZeroIsSampledLikeAnyOther() {
+        plot.press(10, 500);
+        plot.drag(0, 500);
+        plot.release();
+        assertEquals(0, plot.t(0));
+        plot.hover(0, 0);
+        assertEquals(500, pyramid.curve(1, 0)[0], 0);
+        assertEquals(pyramid.atProbe().value(1, 3), pyramid.curve(1, 3)[0], 0);
+    }
 }
