@@ -287,7 +287,8 @@ class FunctionPlotTest {
 
     @Test
     void aPlotNeedsAColumnAndOneIsEnough() {
-        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class, () -> new FunctionPlot(0, 600));
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class,
+                () -> new FunctionPlot(0, Area.window(600, 600)));
         assertEquals(1, new FunctionPlot(1, Area.window(600, 600)).curve().length);
     }
 
@@ -321,5 +322,12 @@ class FunctionPlotTest {
         plot.drag(250, 250);
         assertEquals(200, plot.t(2));
         assertEquals(300, plot.t(5));
+    }
+
+    @Test
+    void aPointCanBeAddedAtTZero() {
+        plot.key('.', 0, 300);
+        assertEquals(6, plot.count(), plot.message());
+        assertEquals(0, plot.t(5));
     }
 }

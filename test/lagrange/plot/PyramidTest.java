@@ -291,13 +291,13 @@ class PyramidTest {
     }
 
     @Test
-    void aConstraintAtTZeroIsSampledLikeAnyOther() {
-        plot.press(10, 500);
-        plot.drag(0, 500);
+    void theLastConstraintAtTZeroIsSampledLikeAnyOther() {
+        plot.press(590, 300);
+        plot.drag(0, 300);
         plot.release();
-        assertEquals(0, plot.t(0));
+        assertEquals(0, plot.t(4));
         plot.hover(0, 0);
-        assertEquals(500, pyramid.curve(1, 0)[0], 0);
-        assertEquals(pyramid.atProbe().value(1, 3), pyramid.curve(1, 3)[0], 0);
+        assertEquals(300, pyramid.curve(1, 3)[0], 0);
+        assertEquals(pyramid.atProbe().value(1, 2), pyramid.curve(1, 2)[0], 0);
     }
 }
