@@ -1,6 +1,7 @@
 package lagrange.plot;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -204,5 +205,129 @@ class FunctionPlotTest {
         assertTrue(plot.curve()[250] != value, "a drag changes the curve");
         plot.curve();
         assertEquals(2, plot.computations, "two drags in one frame: one computation");
+    }
+
+    @Test
+    void upperCaseRAndIActAsLowerCase() {
+        plot.key('I', 0, 0);
+        assertEquals(Method.ITERATIVE, plot.method());
+        plot.key('R', 0, 0);
+        assertEquals(Method.RECURSIVE, plot.method());
+    }
+
+    @Test
+    void aDigitForAnUnusedPointAnswersAsTheAnimationDoes() {
+        plot.key('7', 0, 0);
+        assertEquals("no point 7: they are numbered 0 to 4", plot.message());
+        plot.key('1', 0, 0);
+        assertEquals("", plot.message(), "the next action clears it");
+    }
+
+    @Test
+    void aRefusalAndAMissingCurveAreBothSaidJoinedBySemicolon() {
+        plot.press(200, 200);
+        plot.drag(400.5, 200);
+        plot.release();
+        plot.press(400, 400);
+        plot.drag(400.5, 400);
+        plot.key('8', 0, 0);
+        assertEquals("no point 8: they are numbered 0 to 4; "
+                + "no curve: points 2 and 3 have the same t = 400.5; drag one aside", plot.message());
+    }
+
+    @Test
+    void hidingTheSelectedPointDeselectsItButHidingAnotherDoesNot() {
+        plot.key('3', 0, 0);
+        plot.key(',', 0, 0);
+        assertEquals(3, plot.selected(), "point 3 is still in use at n = 4");
+        plot.key(',', 0, 0);
+        assertEquals(-1, plot.selected(), "point 3 is hidden at n = 3");
+    }
+
+    @Test
+    void theHelpHasTwoShortLinesWithEveryKeyOfTheMode() {
+        String[] lines = plot.help().split("\n");
+        assertEquals(2, lines.length);
+        for (String line : lines) {
+            assertTrue(line.length() <= 95, line.length() + " characters: " + line);
+        }
+        for (String key : new String[] {"0-9", "r / i", ", / .", "at the mouse", "v:", "LEFT / RIGHT", "UP / DOWN"}) {
+            assertTrue(plot.help().contains(key), key);
+        }
+        assertFalse(plot.help().contains("snap") || plot.help().contains("TAB"), "the header says those for every mode");
+    }
+
+    @Test
+    void aPointDraggedOffTheSketchsAreaStopsBesidePointZeroAndTheCurveStays() {
+        FunctionPlot inArea = new FunctionPlot(600, new Area(10, 94, 590, 524));
+        inArea.press(100, 300);
+        inArea.drag(-300, 300);
+        assertEquals(11, inArea.t(1));
+        assertNotNull(inArea.curve());
+        assertEquals("", inArea.message());
+    }
+
+    @Test
+    void vAndTheArrowsLeaveTheCurveAlone() {
+        plot.curve();
+        plot.key('v', 0, 0);
+        plot.arrow(lagrange.mode.Mode.Arrow.UP);
+        plot.arrow(lagrange.mode.Mode.Arrow.RIGHT);
+        plot.hover(123, 456);
+        plot.curve();
+        assertEquals(1, plot.computations);
+    }
+
+    @Test
+    void theModeIsNamedAndKeepsItsArea() {
+        Area area = new Area(10, 94, 590, 524);
+        assertEquals("function plot", plot.name());
+        assertEquals(area, new FunctionPlot(600, area).area());
+    }
+
+    @Test
+    void aPlotNeedsAColumnAndOneIsEnough() {
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class,
+                () -> new FunctionPlot(0, Area.window(600, 600)));
+        assertEquals(1, new FunctionPlot(1, Area.window(600, 600)).curve().length);
+    }
+
+    @Test
+    void onlyConstraintsThatExistHaveCoordinates() {
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class, () -> plot.t(5));
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class, () -> plot.y(-1));
+        assertEquals(300, plot.y(4));
+    }
+
+    @Test
+    void digitsZeroAndNineSelectAndTheirNeighbourCharactersDoNot() {
+        for (int k = 0; k < 5; k++) {
+            plot.key('.', 30 + 100 * k, 150);
+        }
+        plot.key('0', 0, 0);
+        assertEquals(0, plot.selected());
+        plot.key('9', 0, 0);
+        assertEquals(9, plot.selected());
+        plot.key('/', 0, 0);
+        plot.key(':', 0, 0);
+        assertEquals(9, plot.selected());
+        assertEquals("", plot.message());
+    }
+
+    @Test
+    void aPointAddedDuringADragIsNotDraggedNorIsTheOneHeld() {
+        plot.press(200, 200);
+        plot.key('.', 300, 123);
+        assertEquals(5, plot.selected());
+        plot.drag(250, 250);
+        assertEquals(200, plot.t(2));
+        assertEquals(300, plot.t(5));
+    }
+
+    @Test
+    void aPointCanBeAddedAtTZero() {
+        plot.key('.', 0, 300);
+        assertEquals(6, plot.count(), plot.message());
+        assertEquals(0, plot.t(5));
     }
 }
