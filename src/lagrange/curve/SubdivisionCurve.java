@@ -9,8 +9,9 @@ import lagrange.mode.Mode;
 
 /**
  * Part B of the lecture: points the user clicks, in order, and the smooth curve through them
- * refined by {@link Subdivision}. The curve is refined again only after an edit, when it is next
- * asked for.
+ * refined by {@link Subdivision}; beside it, on request, the lecture's "other schemes": a J-spline
+ * and the global polynomial. Each curve is computed again only after an edit it depends on, when
+ * it is next asked for.
  */
 public final class SubdivisionCurve implements Mode {
 
@@ -21,6 +22,8 @@ public final class SubdivisionCurve implements Mode {
     private static final char DELETE = 127;
     /** Said when a click lands on the window's text, where no point may go. */
     static final String OUTSIDE = "click in the drawing area, not on the text, to add a point";
+    /** Said when the global polynomial first swings out of the drawing area. */
+    static final String SWINGS = "the global polynomial swings off the window: one point moves all of it";
 
     private final Area area;
     private final List<double[]> points = new ArrayList<>();
@@ -28,10 +31,10 @@ public final class SubdivisionCurve implements Mode {
     private final Grab grab = new Grab();
     private String notice = "";
 
-    private double[][] refined = new double[0][];
-    private boolean stale;
-    /** How often the curve was refined: tests check that a frame without an edit costs nothing. */
-    int computations;
+    private final CurveSettings settings = new CurveSettings();
+    private final Curves curves;
+    /** Whether the global polynomial was outside the area when last looked at, to say so when it leaves. */
+    private boolean globalWasOutside;
 
     /** An empty curve whose points stay in a whole window of the given size in pixels. */
     public SubdivisionCurve(int width, int height) {
@@ -41,6 +44,7 @@ public final class SubdivisionCurve implements Mode {
     /** An empty curve whose points stay inside {@code area}. */
     public SubdivisionCurve(Area area) {
         this.area = area;
+        this.curves = new Curves(points, area, settings, levels);
     }
 
     @Override
@@ -50,8 +54,8 @@ public final class SubdivisionCurve implements Mode {
 
     @Override
     public String help() {
-        return "click: add a point   drag a point: move it   r / R: one level fewer / more\n"
-                + "BACKSPACE: remove the last point   SPACE: clear   p: snap picture   TAB: next mode";
+        return "click: add a point   drag: move it   r / R: level down / up   BACKSPACE: remove last   SPACE: clear\n"
+                + "u: t-values   j: J-spline   [ / ]: its s   g: global polynomial";
     }
 
     @Override
@@ -65,9 +69,10 @@ public final class SubdivisionCurve implements Mode {
         if (grabbed < 0) {
             points.add(new double[] {area.clampX(x), area.clampY(y)});
             grabbed = points.size() - 1;
-            stale = true;
+            curves.pointsChanged();
         }
         grab.take(grabbed, x, y, points.get(grabbed)[0], points.get(grabbed)[1]);
+        curves.press();
     }
 
     @Override
@@ -76,13 +81,14 @@ public final class SubdivisionCurve implements Mode {
             double[] p = points.get(grab.index());
             p[0] = area.clampX(grab.x(x)); // the point never leaves the area
             p[1] = area.clampY(grab.y(y));
-            stale = true;
+            curves.pointsChanged();
         }
     }
 
     @Override
     public void release() {
         grab.end();
+        curves.release();
     }
 
     @Override
@@ -99,6 +105,16 @@ public final class SubdivisionCurve implements Mode {
             }
             case 'r', 's' -> setLevels(levels - 1);
             case 'R', 'S' -> setLevels(levels + 1);
+            case 'u', 'U' -> {
+                settings.nextParametrization();
+                curves.parametrizationChanged();
+            }
+            case 'j', 'J' -> settings.toggle(Scheme.J_SPLINE);
+            case '[', ']' -> stepS(key == ']' ? 1 : -1);
+            case 'g', 'G' -> {
+                settings.toggle(Scheme.GLOBAL);
+                globalWasOutside = false;
+            }
             default -> {
             }
         }
@@ -106,8 +122,19 @@ public final class SubdivisionCurve implements Mode {
 
     private void edit(Runnable change) {
         change.run();
-        grab.end(); // the held point may be gone
-        stale = true;
+        release(); // the held point may be gone
+        curves.pointsChanged();
+    }
+
+    private void stepS(int quarters) {
+        if (!settings.stepS(quarters)) {
+            notice = "s stays between -1 and 3";
+            return;
+        }
+        curves.sChanged();
+        if (!settings.shows(Scheme.J_SPLINE)) {
+            notice = "s = " + CurveSettings.format(settings.s()) + ": press j to show the J-spline";
+        }
     }
 
     private void setLevels(int wanted) {
@@ -116,24 +143,37 @@ public final class SubdivisionCurve implements Mode {
             return;
         }
         levels = wanted;
-        stale = true;
+        curves.levelsChanged(levels);
     }
 
     /**
-     * The refined curve, {@code (m - 1) 2^levels + 1} points for m clicked points (consecutive
-     * equal clicks merged). The array is the model's own: read it, do not keep or change it.
+     * The lecture's refined curve, {@code (m - 1) 2^levels + 1} points for m clicked points
+     * (consecutive equal clicks merged). The array is the model's own: read it, do not keep or
+     * change it.
      */
     public double[][] refined() {
-        if (stale) {
-            stale = false;
-            computations++;
-            refined = Subdivision.refine(points.toArray(double[][]::new), levels);
-        }
-        return refined;
+        return curves.points(Scheme.LECTURE);
+    }
+
+    /** Every curve this mode can draw, computed when asked for. */
+    public Curves curves() {
+        return curves;
+    }
+
+    /** Which curves are shown, with which t-values and s. */
+    public CurveSettings settings() {
+        return settings;
     }
 
     @Override
     public String message() {
+        if (settings.shows(Scheme.GLOBAL)) {
+            boolean outside = curves.globalLeaves();
+            if (outside && !globalWasOutside) {
+                notice = SWINGS;
+            }
+            globalWasOutside = outside;
+        }
         if (!notice.isEmpty()) {
             return notice;
         }

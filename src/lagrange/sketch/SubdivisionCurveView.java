@@ -1,34 +1,49 @@
 package lagrange.sketch;
 
+import java.util.EnumMap;
+import java.util.Map;
 import lagrange.Subdivision;
-import lagrange.curve.Polyline;
+import lagrange.curve.CurveSettings;
+import lagrange.curve.Curves;
+import lagrange.curve.Scheme;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.mode.Mode;
 import processing.core.PGraphics;
 import processing.data.JSONArray;
 import processing.data.JSONObject;
 
-/** Draws Part B: the clicked points as numbered disks, their thin control polygon, the thick curve. */
+/**
+ * Draws Part B: the clicked points as numbered disks, their thin control polygon, the thick
+ * curve of the lecture's scheme, and, when asked for, the J-spline and the global polynomial in
+ * colours of their own, named in a legend.
+ */
 final class SubdivisionCurveView implements View {
 
     static final int CURVE_COLOUR = 0xFF1040C0;
+    static final int J_SPLINE_COLOUR = 0xFFE07800;
+    static final int GLOBAL_COLOUR = 0xFF18A038;
     static final int POLYGON_COLOUR = 0xFFB8B8B8;
-    private static final float CURVE_WEIGHT = 3;
-    /** Pixels a left-out refined point may stray from the drawn chord: invisible under the stroke. */
-    private static final double TOLERANCE = 0.25;
-    /** The most refined steps one drawn chord replaces, which bounds the cost of finding it. */
-    private static final int MAX_RUN = 16;
+    /** Back to front: the lecture's curve, the one this mode is about, on top. */
+    private static final Scheme[] DRAWING_ORDER = {Scheme.GLOBAL, Scheme.J_SPLINE, Scheme.LECTURE};
 
     private final SubdivisionCurve curve;
     private final Fonts fonts;
-    /** The refined curve whose points the first {@code vertices} of {@code kept} index. */
-    private double[][] drawnCurve;
-    private int[] kept = new int[0];
-    private int vertices;
+    private final Map<Scheme, CurveStroke> strokes = new EnumMap<>(Scheme.class);
 
     SubdivisionCurveView(SubdivisionCurve curve, Fonts fonts) {
         this.curve = curve;
         this.fonts = fonts;
+        for (Scheme scheme : Scheme.values()) {
+            strokes.put(scheme, new CurveStroke(scheme, colour(scheme)));
+        }
+    }
+
+    static int colour(Scheme scheme) {
+        return switch (scheme) {
+            case LECTURE -> CURVE_COLOUR;
+            case J_SPLINE -> J_SPLINE_COLOUR;
+            case GLOBAL -> GLOBAL_COLOUR;
+        };
     }
 
     @Override
@@ -47,36 +62,20 @@ final class SubdivisionCurveView implements View {
         }
         g.endShape();
 
-        drawCurve(g, curve.refined());
+        Curves curves = curve.curves();
+        for (Scheme scheme : DRAWING_ORDER) {
+            if (curve.settings().shows(scheme)) {
+                strokes.get(scheme).draw(g, curves);
+            }
+        }
 
         g.textFont(fonts.text);
+        if (curve.size() >= 2) {
+            CurveLegend.draw(g, curve.settings(), SubdivisionCurveView::colour);
+        }
         for (int i = 0; i < curve.size(); i++) {
             NumberedDisk.draw(g, curve.x(i), curve.y(i), i);
         }
-    }
-
-    /**
-     * The refined curve through the vertices {@link Polyline#simplify} keeps: Java2D's cost grows
-     * with the vertices it strokes, and at high levels most of them lie on a straight chord to
-     * well within a pixel. They are found again only when the curve is refined again.
-     */
-    private void drawCurve(PGraphics g, double[][] refined) {
-        if (refined != drawnCurve) {
-            drawnCurve = refined;
-            if (kept.length < refined.length) {
-                kept = new int[refined.length];
-            }
-            vertices = Polyline.simplify(refined, 1 << curve.levels(), TOLERANCE, MAX_RUN, kept);
-        }
-        g.noFill();
-        g.stroke(CURVE_COLOUR);
-        g.strokeWeight(CURVE_WEIGHT);
-        g.beginShape();
-        for (int k = 0; k < vertices; k++) {
-            double[] p = refined[kept[k]];
-            g.vertex((float) p[0], (float) p[1]);
-        }
-        g.endShape();
     }
 
     @Override
@@ -85,8 +84,11 @@ final class SubdivisionCurveView implements View {
         // refine merges a point dragged exactly onto its neighbour: say so, or the count puzzles
         int distinct = onCurve == 0 ? 0 : (onCurve - 1 >> curve.levels()) + 1;
         String merged = distinct < curve.size() ? " (" + (curve.size() - distinct) + " on its neighbour, merged)" : "";
+        CurveSettings settings = curve.settings();
+        String swing = settings.shows(Scheme.GLOBAL) && curve.curves().globalLeaves() ? "   global: off the window" : "";
         return "subdivision level: " + curve.levels() + " of " + Subdivision.MAX_LEVELS
-                + "   " + curve.size() + " points" + merged + ", " + onCurve + " on the curve";
+                + "   " + curve.size() + (curve.size() == 1 ? " point" : " points") + merged + ", " + onCurve
+                + " on the curve   t: " + CurveSettings.name(settings.parametrization()) + swing;
     }
 
     @Override
@@ -95,9 +97,15 @@ final class SubdivisionCurveView implements View {
         for (int i = 0; i < curve.size(); i++) {
             points.append(new JSONObject().setDouble("x", curve.x(i)).setDouble("y", curve.y(i)));
         }
+        CurveSettings settings = curve.settings();
         return new JSONObject()
                 .setString("mode", curve.name())
                 .setJSONArray("points", points)
-                .setInt("levels", curve.levels());
+                .setInt("levels", curve.levels())
+                .setString("parametrization", CurveSettings.name(settings.parametrization()))
+                .setJSONObject("jSpline", new JSONObject()
+                        .setBoolean("shown", settings.shows(Scheme.J_SPLINE))
+                        .setDouble("s", settings.s()))
+                .setJSONObject("global", new JSONObject().setBoolean("shown", settings.shows(Scheme.GLOBAL)));
     }
 }

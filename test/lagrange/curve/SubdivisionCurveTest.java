@@ -149,19 +149,22 @@ class SubdivisionCurveTest {
         click(100, 100);
         click(200, 300);
         click(400, 250);
+        // each click's press refines once: it keeps the curve as it is, to show what a drag moves
+        int afterClicks = curve.curves().computations;
+        assertEquals(3, afterClicks);
         for (int frame = 0; frame < 5; frame++) {
             curve.refined();
         }
-        assertEquals(1, curve.computations);
+        assertEquals(afterClicks, curve.curves().computations, "frames without an edit cost nothing");
         curve.press(400, 250);
         curve.refined();
-        assertEquals(1, curve.computations, "grabbing a point changes nothing");
+        assertEquals(afterClicks, curve.curves().computations, "grabbing a point changes nothing");
         curve.drag(410, 250);
         curve.drag(420, 250);
         curve.refined();
-        assertEquals(2, curve.computations, "two drags in one frame: one refinement");
+        assertEquals(afterClicks + 1, curve.curves().computations, "two drags in one frame: one refinement");
         curve.key('R', 0, 0);
         curve.refined();
-        assertEquals(3, curve.computations);
+        assertEquals(afterClicks + 2, curve.curves().computations);
     }
 }

@@ -1,0 +1,92 @@
+package lagrange.curve;
+
+import java.util.EnumSet;
+import java.util.Set;
+import lagrange.Subdivision.Parametrization;
+
+/**
+ * Which curves the curve mode shows and how: the t-values of the lecture's scheme, the J-spline's
+ * s, and whether the J-spline and the global polynomial are drawn beside it. s moves in quarters
+ * and is kept as a count of quarters, so that every value it takes is exact and its name is found
+ * by an exact comparison.
+ */
+public final class CurveSettings {
+
+    /** The least and the most s, in quarters: -1 and 3 (beyond them J_s only wiggles or shrinks). */
+    static final int MIN_QUARTERS = -4;
+    static final int MAX_QUARTERS = 12;
+    /** J_0.5, Rossignac's own compromise between passing through the points and smoothing them. */
+    private static final int DEFAULT_QUARTERS = 2;
+    private static final double QUARTER = 1.0 / 4;
+
+    private Parametrization parametrization = Parametrization.CHORDAL;
+    private int quarters = DEFAULT_QUARTERS;
+    private final Set<Scheme> shown = EnumSet.of(Scheme.LECTURE);
+
+    public Parametrization parametrization() {
+        return parametrization;
+    }
+
+    /** The next t-values: chordal, centripetal, uniform, and round again. */
+    void nextParametrization() {
+        parametrization = switch (parametrization) {
+            case CHORDAL -> Parametrization.CENTRIPETAL;
+            case CENTRIPETAL -> Parametrization.UNIFORM;
+            case UNIFORM -> Parametrization.CHORDAL;
+        };
+    }
+
+    /** The J-spline's s, from -1 to 3 in steps of 1/4. */
+    public double s() {
+        return quarters * QUARTER;
+    }
+
+    /** Moves s by {@code steps} quarters; returns false, leaving s, if that would leave -1..3. */
+    boolean stepS(int steps) {
+        int wanted = quarters + steps;
+        if (wanted < MIN_QUARTERS || wanted > MAX_QUARTERS) {
+            return false;
+        }
+        quarters = wanted;
+        return true;
+    }
+
+    /** Whether {@code scheme} is drawn; the lecture's always is. */
+    public boolean shows(Scheme scheme) {
+        return shown.contains(scheme);
+    }
+
+    /** Shows a hidden J-spline or global polynomial, hides a shown one. */
+    void toggle(Scheme scheme) {
+        if (scheme == Scheme.LECTURE) {
+            throw new IllegalArgumentException("the lecture's curve is always shown");
+        }
+        if (!shown.remove(scheme)) {
+            shown.add(scheme);
+        }
+    }
+
+    /** The name of the t-values as the window and the snapshots write it: "chordal", ... */
+    public static String name(Parametrization parametrization) {
+        return parametrization.name().toLowerCase(java.util.Locale.ROOT);
+    }
+
+    /** The name J_s has at this s in the J-splines paper, or "" where it has none. */
+    public static String name(double s) {
+        if (s == 0) {
+            return "four-point";
+        } else if (s == 0.5) {
+            return "Jarek's";
+        } else if (s == 1) {
+            return "cubic B-spline";
+        } else if (s == 1.5) {
+            return "quintic B-spline";
+        }
+        return "";
+    }
+
+    /** s as the window writes it: "0.5", "-1", "2.75". */
+    public static String format(double s) {
+        return s == Math.rint(s) ? Long.toString((long) s) : Double.toString(s);
+    }
+}

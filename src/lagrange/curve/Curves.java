@@ -1,0 +1,130 @@
+package lagrange.curve;
+
+import java.util.EnumMap;
+import java.util.List;
+import java.util.Map;
+import lagrange.Subdivision;
+import lagrange.mode.Area;
+
+/**
+ * The curves through the clicked points, each computed again only when what it depends on has
+ * changed (the points, the level, the t-values, s) and only when it is asked for, so that a frame
+ * without an edit costs nothing; and, while a point is held, which part of each curve has moved
+ * since the press.
+ */
+public final class Curves {
+
+    private final List<double[]> points;
+    private final Area area;
+    private final CurveSettings settings;
+    private final GlobalCurve global = new GlobalCurve();
+    private final Map<Scheme, double[][]> computed = new EnumMap<>(Scheme.class);
+    private final Map<Scheme, Integer> versions = new EnumMap<>(Scheme.class);
+    private final Map<Scheme, MovedParts> moved = new EnumMap<>(Scheme.class);
+    private int levels;
+    /** How often a curve was computed: tests check that a frame without an edit costs nothing. */
+    int computations;
+
+    Curves(List<double[]> points, Area area, CurveSettings settings, int levels) {
+        this.points = points;
+        this.area = area;
+        this.settings = settings;
+        this.levels = levels;
+        for (Scheme scheme : Scheme.values()) {
+            versions.put(scheme, 0);
+            moved.put(scheme, new MovedParts());
+        }
+    }
+
+    /** A point moved, came or went: every curve is out of date. */
+    void pointsChanged() {
+        computed.clear();
+    }
+
+    void levelsChanged(int levels) {
+        this.levels = levels;
+        computed.remove(Scheme.LECTURE);
+        computed.remove(Scheme.J_SPLINE);
+    }
+
+    void parametrizationChanged() {
+        computed.remove(Scheme.LECTURE);
+    }
+
+    void sChanged() {
+        computed.remove(Scheme.J_SPLINE);
+    }
+
+    /**
+     * The curve of {@code scheme} through the points: (m - 1) 2^levels + 1 points for m distinct
+     * clicked points for the subdivisions, {@link #step}-spaced samples for the global one. The
+     * array is the model's own: read it, do not keep or change it.
+     */
+    public double[][] points(Scheme scheme) {
+        double[][] curve = computed.get(scheme);
+        if (curve == null) {
+            curve = compute(scheme);
+            computed.put(scheme, curve);
+            versions.merge(scheme, 1, Integer::sum);
+            computations++;
+            MovedParts parts = moved.get(scheme);
+            if (parts.holding()) {
+                parts.compare(curve);
+            }
+        }
+        return curve;
+    }
+
+    private double[][] compute(Scheme scheme) {
+        double[][] clicked = points.toArray(double[][]::new);
+        return switch (scheme) {
+            case LECTURE -> Subdivision.refine(clicked, levels, settings.parametrization());
+            case J_SPLINE -> Subdivision.jSpline(clicked, levels, settings.s());
+            case GLOBAL -> {
+                global.compute(points, area);
+                yield global.samples();
+            }
+        };
+    }
+
+    /** Counts the computations of {@code scheme}'s curve, so that a view redoes its work only after one. */
+    public int version(Scheme scheme) {
+        return versions.get(scheme);
+    }
+
+    /** The curve's points between two of the clicked points: point i of the clicks is at i * step. */
+    public int step(Scheme scheme) {
+        points(scheme);
+        return scheme == Scheme.GLOBAL ? global.samplesPerEdge() : 1 << levels;
+    }
+
+    /** Whether the global polynomial leaves the area the points stay in. */
+    public boolean globalLeaves() {
+        points(Scheme.GLOBAL);
+        return global.leaves();
+    }
+
+    /** A point is pressed: each shown curve is kept as it is now, to tell what moves. */
+    void press() {
+        for (Scheme scheme : Scheme.values()) {
+            if (settings.shows(scheme)) {
+                moved.get(scheme).press(points(scheme));
+            }
+        }
+    }
+
+    void release() {
+        moved.values().forEach(MovedParts::release);
+    }
+
+    /** Whether a point is held and sample k of {@code scheme}'s curve has moved since its press. */
+    public boolean moved(Scheme scheme, int k) {
+        points(scheme);
+        return moved.get(scheme).moved(k);
+    }
+
+    /** Whether a press is held whose copy of {@code scheme}'s curve the moved parts compare with. */
+    public boolean comparing(Scheme scheme) {
+        return moved.get(scheme).holding();
+    }
+}

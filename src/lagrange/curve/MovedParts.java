@@ -1,0 +1,74 @@
+package lagrange.curve;
+
+/**
+ * The lecture's "lack of local control", made visible: a copy of one curve as it was when a
+ * point was pressed, and which of its samples have moved since. A subdivision curve moves only
+ * near the dragged point; the global polynomial moves everywhere.
+ */
+final class MovedParts {
+
+    /**
+     * A sample counts as moved when it is this many pixels from where it was at the press: far
+     * below what an eye sees, far above round-off, so that what is lit has truly moved.
+     */
+    static final double MOVED = 1.0 / 100;
+
+    private double[][] atPress = new double[0][];
+    private int pressed;
+    private boolean[] moved = new boolean[0];
+    private boolean holding;
+
+    /** Keeps a copy of {@code curve} as it is at the press, in arrays reused from press to press. */
+    void press(double[][] curve) {
+        if (atPress.length < curve.length) {
+            atPress = new double[curve.length][2];
+            moved = new boolean[curve.length];
+        }
+        for (int k = 0; k < curve.length; k++) {
+            atPress[k][0] = curve[k][0];
+            atPress[k][1] = curve[k][1];
+            moved[k] = false;
+        }
+        pressed = curve.length;
+        holding = true;
+    }
+
+    /** The drag ended: nothing is compared any more. */
+    void release() {
+        holding = false;
+    }
+
+    /** Whether a press's copy is held, so that {@link #moved} means something. */
+    boolean holding() {
+        return holding;
+    }
+
+    /**
+     * Marks which samples of {@code curve}, the same curve after an edit, moved since the press.
+     * When a merge changed the number of samples, no sample matches one at the press: all moved.
+     */
+    void compare(double[][] curve) {
+        if (moved.length < curve.length) {
+            moved = new boolean[curve.length];
+        }
+        boolean sameLength = curve.length == pressed;
+        for (int k = 0; k < curve.length; k++) {
+            moved[k] = !sameLength
+                    || Math.hypot(curve[k][0] - atPress[k][0], curve[k][1] - atPress[k][1]) > MOVED;
+        }
+    }
+
+    /** Whether sample k moved since the press, as of the last {@link #compare}. */
+    boolean moved(int k) {
+        return holding && moved[k];
+    }
+
+    /** The curve as it was at the press: its first {@link #pressedLength()} rows. */
+    double[][] atPress() {
+        return atPress;
+    }
+
+    int pressedLength() {
+        return pressed;
+    }
+}
