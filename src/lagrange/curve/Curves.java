@@ -123,6 +123,19 @@ public final class Curves {
         return moved.get(scheme).moved(k);
     }
 
+    /**
+     * {@code scheme}'s curve as it was when the held point was pressed, to be drawn as a ghost;
+     * the array is the model's own and reused by the next press.
+     */
+    public double[][] atPress(Scheme scheme) {
+        return moved.get(scheme).atPress();
+    }
+
+    /** Counts the presses that kept {@code scheme}'s curve, so that a view redoes its work only after one. */
+    public int pressVersion(Scheme scheme) {
+        return moved.get(scheme).presses();
+    }
+
     /** Whether a press is held whose copy of {@code scheme}'s curve the moved parts compare with. */
     public boolean comparing(Scheme scheme) {
         return moved.get(scheme).holding();

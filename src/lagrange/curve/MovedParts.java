@@ -14,14 +14,16 @@ final class MovedParts {
     static final double MOVED = 1.0 / 100;
 
     private double[][] atPress = new double[0][];
-    private int pressed;
     private boolean[] moved = new boolean[0];
     private boolean holding;
+    private int presses;
 
     /** Keeps a copy of {@code curve} as it is at the press, in arrays reused from press to press. */
     void press(double[][] curve) {
-        if (atPress.length < curve.length) {
+        if (atPress.length != curve.length) {
             atPress = new double[curve.length][2];
+        }
+        if (moved.length < curve.length) {
             moved = new boolean[curve.length];
         }
         for (int k = 0; k < curve.length; k++) {
@@ -29,8 +31,8 @@ final class MovedParts {
             atPress[k][1] = curve[k][1];
             moved[k] = false;
         }
-        pressed = curve.length;
         holding = true;
+        presses++;
     }
 
     /** The drag ended: nothing is compared any more. */
@@ -51,7 +53,7 @@ final class MovedParts {
         if (moved.length < curve.length) {
             moved = new boolean[curve.length];
         }
-        boolean sameLength = curve.length == pressed;
+        boolean sameLength = curve.length == atPress.length;
         for (int k = 0; k < curve.length; k++) {
             moved[k] = !sameLength
                     || Math.hypot(curve[k][0] - atPress[k][0], curve[k][1] - atPress[k][1]) > MOVED;
@@ -63,12 +65,13 @@ final class MovedParts {
         return holding && moved[k];
     }
 
-    /** The curve as it was at the press: its first {@link #pressedLength()} rows. */
+    /** The curve as it was at the last press, in arrays reused by the next press. */
     double[][] atPress() {
         return atPress;
     }
 
-    int pressedLength() {
-        return pressed;
+    /** Counts the presses, so that a view redoes its work on the press-time curve only after one. */
+    int presses() {
+        return presses;
     }
 }

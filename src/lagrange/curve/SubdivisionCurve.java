@@ -22,8 +22,8 @@ public final class SubdivisionCurve implements Mode {
     private static final char DELETE = 127;
     /** Said when a click lands on the window's text, where no point may go. */
     static final String OUTSIDE = "click in the drawing area, not on the text, to add a point";
-    /** Said when the global polynomial first swings out of the drawing area. */
-    static final String SWINGS = "the global polynomial swings off the window: one point moves all of it";
+    /** Said when the global polynomial swings out of the drawing area: the lecture's lack of local control. */
+    static final String SWINGS = "the global polynomial swings out of the drawing area: move one point and all of it moves";
 
     private final Area area;
     private final List<double[]> points = new ArrayList<>();
@@ -54,8 +54,8 @@ public final class SubdivisionCurve implements Mode {
 
     @Override
     public String help() {
-        return "click: add a point   drag: move it   r / R: level down / up   BACKSPACE: remove last   SPACE: clear\n"
-                + "u: t-values   j: J-spline   [ / ]: its s   g: global polynomial";
+        return "click: add a point   drag: move it   r / R: level down / up   BACKSPACE: remove last\n"
+                + "SPACE: clear   u: t-values   j: J-spline   [ / ]: its s   g: global polynomial";
     }
 
     @Override

@@ -38,12 +38,12 @@ final class CurveLegend {
 
     static String label(Scheme scheme, CurveSettings settings) {
         return switch (scheme) {
-            case LECTURE -> "lecture's Neville scheme, " + CurveSettings.name(settings.parametrization()) + " t";
+            case LECTURE -> "Neville subdivision, " + CurveSettings.name(settings.parametrization()) + " t";
             case J_SPLINE -> {
                 String name = CurveSettings.name(settings.s());
-                yield "J-spline, s = " + CurveSettings.format(settings.s()) + (name.isEmpty() ? "" : ": " + name);
+                yield "J-spline s = " + CurveSettings.format(settings.s()) + (name.isEmpty() ? "" : ": " + name);
             }
-            case GLOBAL -> "global polynomial P(t), chordal t";
+            case GLOBAL -> "global polynomial, chordal t";
         };
     }
 

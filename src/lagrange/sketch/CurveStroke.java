@@ -7,28 +7,24 @@ import lagrange.curve.Scheme;
 import processing.core.PGraphics;
 
 /**
- * Strokes one of the curve mode's curves: through the vertices {@link Polyline#simplify} keeps
+ * Strokes one of the curve mode's curves through the vertices {@link Polyline#simplify} keeps
  * (Java2D's cost grows with the vertices it strokes, and at high levels most of them lie on a
  * straight chord to well within a pixel), clipped to the window (the global polynomial swings
- * far beyond it), and, while a point is held, with what has not moved since the press faded, so
- * that the part that moved stands out in full colour.
+ * far beyond it). While a point is held, the lecture's "local control" is shown: the curve as it
+ * was at the press stays as a thin pale ghost, what has not moved since is faded, and what moved
+ * is in full colour.
  */
 final class CurveStroke {
 
     static final float WEIGHT = 3;
-    /** The alpha of a curve's unmoved part while a point is held: pale, yet there. */
-    static final int FADED_ALPHA = 0x48;
-    /** Pixels a left-out curve point may stray from the drawn chord: invisible under the stroke. */
-    private static final double TOLERANCE = 0.25;
-    /** The most curve steps one drawn chord replaces, which bounds the cost of finding it. */
-    private static final int MAX_RUN = 16;
+    static final float GHOST_WEIGHT = 1.5f;
+    /** The alpha of a curve's unmoved part and of its ghost while a point is held: pale, yet there. */
+    static final int FADED_ALPHA = 0x50;
 
     private final Scheme scheme;
     private final int colour;
-    /** The curve version whose points the first {@code vertices} of {@code kept} index. */
-    private int drawnVersion = -1;
-    private int[] kept = new int[0];
-    private int vertices;
+    private final DrawnVertices current = new DrawnVertices();
+    private final DrawnVertices ghost = new DrawnVertices();
     private final double[] clipped = new double[4];
 
     CurveStroke(Scheme scheme, int colour) {
@@ -42,27 +38,39 @@ final class CurveStroke {
 
     void draw(PGraphics g, Curves curves) {
         double[][] curve = curves.points(scheme);
-        if (curves.version(scheme) != drawnVersion) {
-            drawnVersion = curves.version(scheme);
-            if (kept.length < curve.length) {
-                kept = new int[curve.length];
-            }
-            vertices = Polyline.simplify(curve, curves.step(scheme), TOLERANCE, MAX_RUN, kept);
-        }
+        int step = curves.step(scheme);
+        current.update(curve, step, curves.version(scheme));
         boolean comparing = curves.comparing(scheme);
+        if (comparing) {
+            double[][] atPress = curves.atPress(scheme);
+            ghost.update(atPress, step, curves.pressVersion(scheme));
+            g.strokeWeight(GHOST_WEIGHT);
+            stroke(g, atPress, ghost, null);
+        }
+        g.strokeWeight(WEIGHT);
+        stroke(g, curve, current, comparing ? curves : null);
+    }
+
+    /**
+     * The kept vertices of {@code curve} as runs of shapes; with {@code moved} given, each chord
+     * in full colour if an end of it moved since the press, else faded; without, all faded (the
+     * ghost) or all full.
+     */
+    private void stroke(PGraphics g, double[][] curve, DrawnVertices drawn, Curves moved) {
+        boolean ghostly = drawn == ghost;
         // a little beyond the window, so that no clipped end shows its cap
         double margin = WEIGHT;
         g.noFill();
-        g.strokeWeight(WEIGHT);
         boolean open = false;
-        boolean openMoved = false;
-        for (int k = 1; k < vertices; k++) {
-            double[] a = curve[kept[k - 1]];
-            double[] b = curve[kept[k]];
-            boolean moved = !comparing || curves.moved(scheme, kept[k - 1]) || curves.moved(scheme, kept[k]);
+        boolean openFull = false;
+        for (int k = 1; k < drawn.count; k++) {
+            double[] a = curve[drawn.kept[k - 1]];
+            double[] b = curve[drawn.kept[k]];
+            boolean full = !ghostly && (moved == null
+                    || moved.moved(scheme, drawn.kept[k - 1]) || moved.moved(scheme, drawn.kept[k]));
             boolean visible = Clipping.segment(a[0], a[1], b[0], b[1],
                     -margin, -margin, g.width + margin, g.height + margin, clipped);
-            boolean continues = visible && open && moved == openMoved && clipped[0] == a[0] && clipped[1] == a[1];
+            boolean continues = visible && open && full == openFull && clipped[0] == a[0] && clipped[1] == a[1];
             if (open && !continues) {
                 g.endShape();
                 open = false;
@@ -71,11 +79,11 @@ final class CurveStroke {
                 continue;
             }
             if (!open) {
-                g.stroke(moved ? colour : faded(colour));
+                g.stroke(full ? colour : faded(colour));
                 g.beginShape();
                 g.vertex((float) clipped[0], (float) clipped[1]);
                 open = true;
-                openMoved = moved;
+                openFull = full;
             }
             g.vertex((float) clipped[2], (float) clipped[3]);
             if (clipped[2] != b[0] || clipped[3] != b[1]) {
