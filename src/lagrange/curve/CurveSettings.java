@@ -18,6 +18,8 @@ public final class CurveSettings {
     /** J_0.5, Rossignac's own compromise between passing through the points and smoothing them. */
     private static final int DEFAULT_QUARTERS = 2;
     private static final double QUARTER = 1.0 / 4;
+    static final double MIN_S = MIN_QUARTERS * QUARTER;
+    static final double MAX_S = MAX_QUARTERS * QUARTER;
 
     private Parametrization parametrization = Parametrization.CHORDAL;
     private int quarters = DEFAULT_QUARTERS;

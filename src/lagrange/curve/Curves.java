@@ -22,6 +22,8 @@ public final class Curves {
     private final Map<Scheme, Integer> versions = new EnumMap<>(Scheme.class);
     private final Map<Scheme, MovedParts> moved = new EnumMap<>(Scheme.class);
     private int levels;
+    /** Whether the global polynomial was outside the area when last looked at, to say so when it leaves. */
+    private boolean globalWasOutside;
     /** How often a curve was computed: tests check that a frame without an edit costs nothing. */
     int computations;
 
@@ -36,6 +38,38 @@ public final class Curves {
         }
     }
 
+    /**
+     * The keys that choose the curves: 'u' the lecture's next t-values, 'j' / 'g' show or hide
+     * the J-spline / the global polynomial, '[' / ']' s a quarter down / up (upper case as lower).
+     * Returns what the window should say, or "".
+     */
+    String key(char key) {
+        switch (key) {
+            case 'u', 'U' -> {
+                settings.nextParametrization();
+                computed.remove(Scheme.LECTURE);
+            }
+            case 'j', 'J' -> settings.toggle(Scheme.J_SPLINE);
+            case 'g', 'G' -> {
+                settings.toggle(Scheme.GLOBAL);
+                globalWasOutside = false;
+            }
+            case '[', ']' -> {
+                if (!settings.stepS(key == ']' ? 1 : -1)) {
+                    return "s stays between " + CurveSettings.format(CurveSettings.MIN_S)
+                            + " and " + CurveSettings.format(CurveSettings.MAX_S);
+                }
+                computed.remove(Scheme.J_SPLINE);
+                if (!settings.shows(Scheme.J_SPLINE)) {
+                    return "s = " + CurveSettings.format(settings.s()) + ": press j to show the J-spline";
+                }
+            }
+            default -> {
+            }
+        }
+        return "";
+    }
+
     /** A point moved, came or went: every curve is out of date. */
     void pointsChanged() {
         computed.clear();
@@ -44,14 +78,6 @@ public final class Curves {
     void levelsChanged(int levels) {
         this.levels = levels;
         computed.remove(Scheme.LECTURE);
-        computed.remove(Scheme.J_SPLINE);
-    }
-
-    void parametrizationChanged() {
-        computed.remove(Scheme.LECTURE);
-    }
-
-    void sChanged() {
         computed.remove(Scheme.J_SPLINE);
     }
 
@@ -102,6 +128,17 @@ public final class Curves {
     public boolean globalLeaves() {
         points(Scheme.GLOBAL);
         return global.leaves();
+    }
+
+    /**
+     * Whether the shown global polynomial has just swung out of the area: out now, and inside
+     * (or hidden) when last asked.
+     */
+    boolean globalJustLeft() {
+        boolean outside = settings.shows(Scheme.GLOBAL) && globalLeaves();
+        boolean justLeft = outside && !globalWasOutside;
+        globalWasOutside = outside;
+        return justLeft;
     }
 
     /** A point is pressed: each shown curve is kept as it is now, to tell what moves. */

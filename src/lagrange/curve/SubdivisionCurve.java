@@ -33,8 +33,6 @@ public final class SubdivisionCurve implements Mode {
 
     private final CurveSettings settings = new CurveSettings();
     private final Curves curves;
-    /** Whether the global polynomial was outside the area when last looked at, to say so when it leaves. */
-    private boolean globalWasOutside;
 
     /** An empty curve whose points stay in a whole window of the given size in pixels. */
     public SubdivisionCurve(int width, int height) {
@@ -105,18 +103,7 @@ public final class SubdivisionCurve implements Mode {
             }
             case 'r', 's' -> setLevels(levels - 1);
             case 'R', 'S' -> setLevels(levels + 1);
-            case 'u', 'U' -> {
-                settings.nextParametrization();
-                curves.parametrizationChanged();
-            }
-            case 'j', 'J' -> settings.toggle(Scheme.J_SPLINE);
-            case '[', ']' -> stepS(key == ']' ? 1 : -1);
-            case 'g', 'G' -> {
-                settings.toggle(Scheme.GLOBAL);
-                globalWasOutside = false;
-            }
-            default -> {
-            }
+            default -> notice = curves.key(key);
         }
     }
 
@@ -124,17 +111,6 @@ public final class SubdivisionCurve implements Mode {
         change.run();
         release(); // the held point may be gone
         curves.pointsChanged();
-    }
-
-    private void stepS(int quarters) {
-        if (!settings.stepS(quarters)) {
-            notice = "s stays between -1 and 3";
-            return;
-        }
-        curves.sChanged();
-        if (!settings.shows(Scheme.J_SPLINE)) {
-            notice = "s = " + CurveSettings.format(settings.s()) + ": press j to show the J-spline";
-        }
     }
 
     private void setLevels(int wanted) {
@@ -167,12 +143,8 @@ public final class SubdivisionCurve implements Mode {
 
     @Override
     public String message() {
-        if (settings.shows(Scheme.GLOBAL)) {
-            boolean outside = curves.globalLeaves();
-            if (outside && !globalWasOutside) {
-                notice = SWINGS;
-            }
-            globalWasOutside = outside;
+        if (curves.globalJustLeft()) {
+            notice = SWINGS;
         }
         if (!notice.isEmpty()) {
             return notice;
