@@ -167,4 +167,22 @@ class SubdivisionCurveTest {
         curve.refined();
         assertEquals(afterClicks + 2, curve.curves().computations);
     }
+
+    @Test
+    void aPressOnStackedPointsGrabsTheOneDrawnOnTop() {
+        click(100, 100);
+        click(300, 300);
+        click(400, 100);
+        // point 2 dragged onto point 0: the disks are drawn in order, so point 2's is on top
+        curve.press(400, 100);
+        curve.drag(104, 100);
+        curve.release();
+        curve.press(102, 100);
+        curve.drag(200, 500);
+        curve.release();
+        assertEquals(100, curve.x(0), "point 0, underneath, stays");
+        assertEquals(100, curve.y(0));
+        assertEquals(202, curve.x(2), "point 2, on top, moves with the spot grabbed");
+        assertEquals(500, curve.y(2));
+    }
 }

@@ -1,0 +1,216 @@
+package lagrange.sketch;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import lagrange.curve.Curves;
+import lagrange.curve.Scheme;
+import lagrange.curve.SubdivisionCurve;
+import org.junit.jupiter.api.Test;
+import processing.core.PGraphics;
+import processing.data.JSONObject;
+
+/** Offscreen renders of the curve mode's three curves, their legend, and the moved parts of a drag. */
+class SubdivisionCurveSchemesViewTest {
+
+    private static final int[][] CLICKS = {{80, 470}, {150, 220}, {260, 330}, {360, 150}, {470, 300}, {540, 480}};
+    /** Farther than this from every other curve, a curve's pixel can only be its own colour. */
+    private static final double APART = 6;
+
+    private static SubdivisionCurve curveThrough(int[][] clicks, String keys) {
+        SubdivisionCurve curve = new SubdivisionCurve(Sketch.SIZE, Sketch.SIZE);
+        for (int[] c : clicks) {
+            curve.press(c[0], c[1]);
+            curve.release();
+        }
+        for (char key : keys.toCharArray()) {
+            curve.key(key, 0, 0);
+        }
+        return curve;
+    }
+
+    /** How many of a curve's points, away from the disks, the legend and the other curves, show its colour. */
+    private static int[] pointsInColour(PGraphics g, Curves curves, Scheme scheme, int colour) {
+        int checked = 0;
+        int seen = 0;
+        double[][] points = curves.points(scheme);
+        for (int k = 1; k < points.length; k += 3) {
+            int x = (int) Math.round(points[k][0]);
+            int y = (int) Math.round(points[k][1]);
+            if (x < 0 || y < 0 || x >= Sketch.SIZE || y >= Sketch.SIZE || nearADisk(x, y) || inLegend(x, y)
+                    || nearAnother(curves, scheme, points[k])) {
+                continue;
+            }
+            checked++;
+            if (Offscreen.near(g, x, y, 1, colour)) {
+                seen++;
+            }
+        }
+        return new int[] {seen, checked};
+    }
+
+    private static boolean nearADisk(int x, int y) {
+        for (int[] c : CLICKS) {
+            if (Math.hypot(c[0] - x, c[1] - y) < NumberedDisk.DIAMETER) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    private static boolean inLegend(int x, int y) {
+        return y < CurveLegend.TOP + 4 * CurveLegend.LINE && x > Sketch.SIZE / 2;
+    }
+
+    private static boolean nearAnother(Curves curves, Scheme scheme, double[] p) {
+        for (Scheme other : Scheme.values()) {
+            if (other != scheme) {
+                for (double[] q : curves.points(other)) {
+                    if (Math.hypot(p[0] - q[0], p[1] - q[1]) < APART) {
+                        return true;
+                    }
+                }
+            }
+        }
+        return false;
+    }
+
+    @Test
+    void eachCurveIsDrawnInItsColourWhereItsPointsAre() {
+        SubdivisionCurve curve = curveThrough(CLICKS, "jgRR");
+        PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
+        for (Scheme scheme : Scheme.values()) {
+            int[] seen = pointsInColour(g, curve.curves(), scheme, SubdivisionCurveView.colour(scheme));
+            assertTrue(seen[1] > 10, scheme + ": enough points apart from the others to check: " + seen[1]);
+            assertEquals(seen[1], seen[0], scheme + " in its colour");
+        }
+    }
+
+    @Test
+    void hiddenCurvesAreNotDrawn() {
+        SubdivisionCurve shown = curveThrough(CLICKS, "jgRR");
+        SubdivisionCurve curve = curveThrough(CLICKS, "RR");
+        PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
+        for (Scheme scheme : new Scheme[] {Scheme.J_SPLINE, Scheme.GLOBAL}) {
+            int[] seen = pointsInColour(g, shown.curves(), scheme, SubdivisionCurveView.colour(scheme));
+            assertEquals(0, seen[0], scheme + " hidden");
+        }
+    }
+
+    @Test
+    void theColoursDifferEnoughToTellTheCurvesApart() {
+        int[] colours = {SubdivisionCurveView.CURVE_COLOUR, SubdivisionCurveView.J_SPLINE_COLOUR,
+            SubdivisionCurveView.GLOBAL_COLOUR, Header.MESSAGE_COLOUR, NumberedDisk.SELECTED_COLOUR};
+        for (int a = 0; a < 3; a++) {
+            for (int b = a + 1; b < colours.length; b++) {
+                assertFalse(Pixels.close(colours[a], colours[b], Pixels.TOLERANCE), a + " and " + b);
+            }
+        }
+    }
+
+    @Test
+    void theLegendNamesEachCurveShownInItsColour() {
+        SubdivisionCurve curve = curveThrough(CLICKS, "jg]]");
+        assertEquals(java.util.List.of("Neville subdivision, chordal t", "J-spline s = 1: cubic B-spline",
+                "global polynomial, chordal t"), CurveLegend.labels(curve.settings()));
+        PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
+        Scheme[] order = Scheme.values();
+        for (int line = 0; line < order.length; line++) {
+            int colour = SubdivisionCurveView.colour(order[line]);
+            int y = CurveLegend.TOP + CurveLegend.LINE * line + CurveLegend.LINE / 2 + 3;
+            assertTrue(colourInRow(g, y, Sketch.SIZE / 2, Sketch.SIZE - CurveLegend.RIGHT_MARGIN, colour) > 20,
+                    "legend line " + line + " in the colour of " + order[line]);
+        }
+        curve.key('u', 0, 0);
+        curve.key('g', 0, 0);
+        assertEquals(java.util.List.of("Neville subdivision, centripetal t", "J-spline s = 1: cubic B-spline"),
+                CurveLegend.labels(curve.settings()));
+        curve.key(']', 0, 0);
+        assertEquals("J-spline s = 1.25", CurveLegend.label(Scheme.J_SPLINE, curve.settings()), "no name");
+    }
+
+    @Test
+    void withFewerThanTwoPointsThereIsNoLegend() {
+        SubdivisionCurve curve = curveThrough(new int[][] {{100, 400}}, "jg");
+        PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
+        int y = CurveLegend.TOP + CurveLegend.LINE / 2 + 3;
+        assertEquals(0, colourInRow(g, y, 0, Sketch.SIZE, SubdivisionCurveView.CURVE_COLOUR));
+    }
+
+    private static int colourInRow(PGraphics g, int y, int from, int to, int colour) {
+        int count = 0;
+        for (int x = from; x < to; x++) {
+            for (int dy = -3; dy <= 3; dy++) {
+                if (Pixels.close(Offscreen.pixel(g, x, y + dy), colour, Pixels.LOSSLESS_TOLERANCE)) {
+                    count++;
+                    break;
+                }
+            }
+        }
+        return count;
+    }
+
+    @Test
+    void whileAPointIsHeldWhatDidNotMoveIsFadedAndWhatMovedIsInFullColour() {
+        int[][] zigzag = new int[12][];
+        for (int i = 0; i < zigzag.length; i++) {
+            zigzag[i] = new int[] {40 + 46 * i, i % 2 == 0 ? 250 : 400};
+        }
+        SubdivisionCurve curve = curveThrough(zigzag, "");
+        SubdivisionCurveView view = new SubdivisionCurveView(curve, Offscreen.FONTS);
+        curve.press(zigzag[6][0], zigzag[6][1]);
+        curve.drag(zigzag[6][0], zigzag[6][1] - 60);
+        PGraphics g = Offscreen.render(view);
+        double[][] points = curve.refined();
+        int step = curve.curves().step(Scheme.LECTURE);
+        int faded = CurveStroke.faded(SubdivisionCurveView.CURVE_COLOUR);
+        int pale = onWhite(faded);
+        double[] far = points[step / 2];
+        double[] near = points[6 * step - step / 2];
+        assertTrue(Offscreen.near(g, (int) Math.round(far[0]), (int) Math.round(far[1]), 1, pale),
+                "edge 0, four edges away, did not move: faded");
+        assertFalse(Offscreen.near(g, (int) Math.round(far[0]), (int) Math.round(far[1]), 1,
+                SubdivisionCurveView.CURVE_COLOUR), "not in full colour");
+        assertTrue(Offscreen.near(g, (int) Math.round(near[0]), (int) Math.round(near[1]), 1,
+                SubdivisionCurveView.CURVE_COLOUR), "beside the dragged point, in full colour");
+        // the ghost: where the curve was at the press, beside the dragged point, a pale thin line
+        double[] was = curve.curves().atPress(Scheme.LECTURE)[6 * step];
+        assertTrue(Offscreen.near(g, (int) Math.round(was[0]), (int) Math.round(was[1]) + 12, 12, pale),
+                "the ghost of the press-time curve near the point's old place");
+        curve.release();
+        PGraphics after = Offscreen.render(view);
+        assertTrue(Offscreen.near(after, (int) Math.round(far[0]), (int) Math.round(far[1]), 1,
+                SubdivisionCurveView.CURVE_COLOUR), "let go, all in full colour again");
+    }
+
+    /** The opaque colour a translucent one gives drawn once on white. */
+    private static int onWhite(int argb) {
+        double alpha = (argb >>> 24) / 255.0;
+        int opaque = 0xFF000000;
+        for (int shift = 0; shift <= 16; shift += 8) {
+            int channel = argb >> shift & 0xFF;
+            opaque |= (int) Math.round(alpha * channel + (1 - alpha) * 255) << shift;
+        }
+        return opaque;
+    }
+
+    @Test
+    void theSnapshotHoldsTheSchemes() {
+        SubdivisionCurve curve = curveThrough(CLICKS, "uj]");
+        JSONObject json = new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot();
+        assertEquals("centripetal", json.getString("parametrization"));
+        assertTrue(json.getJSONObject("jSpline").getBoolean("shown"));
+        assertEquals(0.75, json.getJSONObject("jSpline").getDouble("s"));
+        assertFalse(json.getJSONObject("global").getBoolean("shown"));
+        curve.key('u', 0, 0);
+        curve.key('j', 0, 0);
+        curve.key('g', 0, 0);
+        json = new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot();
+        assertEquals("uniform", json.getString("parametrization"));
+        assertFalse(json.getJSONObject("jSpline").getBoolean("shown"));
+        assertTrue(json.getJSONObject("global").getBoolean("shown"));
+        curve.key('u', 0, 0);
+        assertEquals("chordal", new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot().getString("parametrization"));
+    }
+}

@@ -1,0 +1,86 @@
+package lagrange.sketch;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import lagrange.curve.SubdivisionCurve;
+import org.junit.jupiter.api.Test;
+import processing.core.PGraphics;
+
+/** What the curve mode's status and help lines say, and that they fit the window. */
+class SubdivisionCurveStatusTest {
+
+    private final SubdivisionCurve curve = new SubdivisionCurve(Sketch.SIZE, Sketch.SIZE);
+    private final SubdivisionCurveView view = new SubdivisionCurveView(curve, Offscreen.FONTS);
+    /** The header's margins on either side and the author's picture at the right. */
+    private static final int STATUS_WIDTH = Sketch.SIZE - 10 - Header.PICTURE_WIDTH - 10 - 10;
+
+    private void click(double x, double y) {
+        curve.press(x, y);
+        curve.release();
+    }
+
+    @Test
+    void onePointIsOnePoint() {
+        click(100, 100);
+        assertTrue(view.status().contains("   1 point, 1 on the curve"), view.status());
+        click(200, 100);
+        assertTrue(view.status().contains("   2 points, 9 on the curve"), view.status());
+    }
+
+    @Test
+    void theStatusSaysWhichTValuesTheLecturesCurveHas() {
+        click(100, 100);
+        click(200, 300);
+        assertTrue(view.status().endsWith("on the curve   chordal t"), view.status());
+        curve.key('u', 0, 0);
+        assertTrue(view.status().endsWith("   centripetal t"), view.status());
+        curve.key('u', 0, 0);
+        assertTrue(view.status().endsWith("   uniform t"), view.status());
+    }
+
+    @Test
+    void theStatusSaysWhileTheGlobalPolynomialSwingsOut() {
+        for (int i = 0; i < 8; i++) {
+            click(50 + 70 * i, i % 2 == 0 ? 150 : 450);
+        }
+        assertFalse(view.status().contains("global"), "hidden, nothing is said");
+        curve.key('g', 0, 0);
+        assertTrue(view.status().endsWith("chordal t   global: swings out"), view.status());
+        curve.key('g', 0, 0);
+        assertFalse(view.status().contains("global"), view.status());
+    }
+
+    @Test
+    void theHelpIsTwoLinesThatFitTheWindowAndLeaveSnapAndTabToTheHeader() {
+        String[] lines = curve.help().split("\n");
+        assertEquals(2, lines.length);
+        PGraphics g = Offscreen.canvas();
+        g.beginDraw();
+        g.textFont(Offscreen.FONTS.text);
+        for (String line : lines) {
+            assertTrue(line.length() <= 95, line);
+            assertTrue(g.textWidth(line) <= Sketch.SIZE - 2 * 10, "fits: " + line);
+        }
+        assertFalse(curve.help().contains("snap"), curve.help());
+        assertFalse(curve.help().contains("TAB"), curve.help());
+        for (String key : new String[] {"u:", "j:", "[ / ]:", "g:", "r / R:", "BACKSPACE:", "SPACE:"}) {
+            assertTrue(curve.help().contains(key), key);
+        }
+        // the status of six points with centripetal t fits left of the picture
+        for (int[] c : new int[][] {{80, 470}, {150, 220}, {260, 330}, {360, 150}, {470, 300}, {540, 480}}) {
+            click(c[0], c[1]);
+        }
+        curve.key('u', 0, 0);
+        assertTrue(g.textWidth(view.status()) <= STATUS_WIDTH, g.textWidth(view.status()) + ": " + view.status());
+        // swinging out, it is longer: the header gives a long status a line of its own, within the window
+        for (int i = 0; i < 6; i++) {
+            click(50 + 70 * i, i % 2 == 0 ? 150 : 450);
+        }
+        curve.key('g', 0, 0);
+        assertTrue(view.status().contains("swings out"), view.status());
+        assertTrue(g.textWidth(view.status()) <= Sketch.SIZE - 2 * 10, g.textWidth(view.status()) + ": " + view.status());
+        g.endDraw();
+    }
+}
