@@ -45,7 +45,7 @@ final class CurveStroke {
             double[][] atPress = curves.atPress(scheme);
             ghost.update(atPress, step, curves.pressVersion(scheme));
             g.strokeWeight(GHOST_WEIGHT);
-            stroke(g, atPress, ghost, null);
+            stroke(g, atPress, ghost, curves);
         }
         g.strokeWeight(WEIGHT);
         stroke(g, curve, current, comparing ? curves : null);
@@ -53,8 +53,9 @@ final class CurveStroke {
 
     /**
      * The kept vertices of {@code curve} as runs of shapes; with {@code moved} given, each chord
-     * in full colour if an end of it moved since the press, else faded; without, all faded (the
-     * ghost) or all full.
+     * in full colour if an end of it moved since the press, else faded; without, all in full
+     * colour. Of the ghost only the chords that moved are drawn, faded: elsewhere the faded
+     * curve lies on it.
      */
     private void stroke(PGraphics g, double[][] curve, DrawnVertices drawn, Curves moved) {
         boolean ghostly = drawn == ghost;
@@ -66,9 +67,10 @@ final class CurveStroke {
         for (int k = 1; k < drawn.count; k++) {
             double[] a = curve[drawn.kept[k - 1]];
             double[] b = curve[drawn.kept[k]];
-            boolean full = !ghostly && (moved == null
-                    || moved.moved(scheme, drawn.kept[k - 1]) || moved.moved(scheme, drawn.kept[k]));
-            boolean visible = Clipping.segment(a[0], a[1], b[0], b[1],
+            boolean changed = moved == null
+                    || moved.moved(scheme, drawn.kept[k - 1]) || moved.moved(scheme, drawn.kept[k]);
+            boolean full = changed && !ghostly;
+            boolean visible = (changed || !ghostly) && Clipping.segment(a[0], a[1], b[0], b[1],
                     -margin, -margin, g.width + margin, g.height + margin, clipped);
             boolean continues = visible && open && full == openFull && clipped[0] == a[0] && clipped[1] == a[1];
             if (open && !continues) {

@@ -134,4 +134,38 @@ public class FrameBenchmark {
     public PGraphicsJava2D animation() {
         return frame(animationView, animationPress, 2);
     }
+
+    /** Part B with all three curves: the lecture's, the J-spline and the global polynomial. */
+    private SubdivisionCurveView schemesView;
+    private double[] schemesPress;
+
+    /**
+     * Part B as above (30 zigzag points, MAX_LEVELS) with the J-spline ('j') and the global
+     * polynomial ('g') on: a drag before each frame computes all three again.
+     */
+    @Setup
+    public void curveSchemes() {
+        SubdivisionCurve curve = new SubdivisionCurve(Sketch.SIZE, Sketch.SIZE);
+        for (double[] p : SubdivisionBenchmark.zigzag(30)) {
+            curve.press(p[0], p[1]);
+            curve.release();
+        }
+        while (curve.levels() < Subdivision.MAX_LEVELS) {
+            curve.key('R', 0, 0);
+        }
+        curve.key('j', 0, 0);
+        curve.key('g', 0, 0);
+        if (!curve.settings().shows(lagrange.curve.Scheme.J_SPLINE)
+                || !curve.settings().shows(lagrange.curve.Scheme.GLOBAL)) {
+            throw new IllegalStateException("Part B does not show all three curves");
+        }
+        schemesPress = new double[] {curve.x(15), curve.y(15)};
+        curve.press(schemesPress[0], schemesPress[1]);
+        schemesView = new SubdivisionCurveView(curve, new Fonts());
+    }
+
+    @Benchmark
+    public PGraphicsJava2D subdivisionCurveAllSchemes() {
+        return frame(schemesView, schemesPress, 1);
+    }
 }
