@@ -23,7 +23,7 @@ public final class SubdivisionCurve implements Mode {
     /** Said when a click lands on the window's text, where no point may go. */
     static final String OUTSIDE = "click in the drawing area, not on the text, to add a point";
     /** Said when the global polynomial swings out of the drawing area: the lecture's lack of local control. */
-    static final String SWINGS = "the global polynomial swings out of the drawing area: move one point and all of it moves";
+    static final String SWINGS = "the global polynomial swings out: move one point and all of it moves";
 
     private final Area area;
     private final List<double[]> points = new ArrayList<>();

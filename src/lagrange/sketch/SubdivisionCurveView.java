@@ -85,7 +85,7 @@ final class SubdivisionCurveView implements View {
         int distinct = onCurve == 0 ? 0 : (onCurve - 1 >> curve.levels()) + 1;
         String merged = distinct < curve.size() ? " (" + (curve.size() - distinct) + " on its neighbour, merged)" : "";
         CurveSettings settings = curve.settings();
-        String swing = settings.shows(Scheme.GLOBAL) && curve.curves().globalLeaves() ? "   global: swings out" : "";
+        String swing = settings.shows(Scheme.GLOBAL) && curve.curves().globalLeaves() ? "   global swings out" : "";
         return "subdivision level: " + curve.levels() + " of " + Subdivision.MAX_LEVELS
                 + "   " + curve.size() + (curve.size() == 1 ? " point" : " points") + merged + ", " + onCurve
                 + " on the curve   " + CurveSettings.name(settings.parametrization()) + " t" + swing;

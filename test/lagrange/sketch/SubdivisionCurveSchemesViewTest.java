@@ -66,8 +66,9 @@ class SubdivisionCurveSchemesViewTest {
     private static boolean nearAnother(Curves curves, Scheme scheme, double[] p) {
         for (Scheme other : Scheme.values()) {
             if (other != scheme) {
-                for (double[] q : curves.points(other)) {
-                    if (Math.hypot(p[0] - q[0], p[1] - q[1]) < APART) {
+                double[][] drawn = curves.points(other);
+                for (int k = 1; k < drawn.length; k++) {
+                    if (toSegment(p, drawn[k - 1], drawn[k]) < APART) {
                         return true;
                     }
                 }
@@ -212,5 +213,14 @@ class SubdivisionCurveSchemesViewTest {
         assertTrue(json.getJSONObject("global").getBoolean("shown"));
         curve.key('u', 0, 0);
         assertEquals("chordal", new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot().getString("parametrization"));
+    }
+
+    /** The distance from p to the chord a-b, as drawn. */
+    private static double toSegment(double[] p, double[] a, double[] b) {
+        double dx = b[0] - a[0];
+        double dy = b[1] - a[1];
+        double squared = dx * dx + dy * dy;
+        double along = squared == 0 ? 0 : Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / squared));
+        return Math.hypot(p[0] - a[0] - along * dx, p[1] - a[1] - along * dy);
     }
 }

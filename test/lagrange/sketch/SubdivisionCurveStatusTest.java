@@ -47,7 +47,7 @@ class SubdivisionCurveStatusTest {
         }
         assertFalse(view.status().contains("global"), "hidden, nothing is said");
         curve.key('g', 0, 0);
-        assertTrue(view.status().endsWith("chordal t   global: swings out"), view.status());
+        assertTrue(view.status().endsWith("chordal t   global swings out"), view.status());
         curve.key('g', 0, 0);
         assertFalse(view.status().contains("global"), view.status());
     }
@@ -74,13 +74,15 @@ class SubdivisionCurveStatusTest {
         }
         curve.key('u', 0, 0);
         assertTrue(g.textWidth(view.status()) <= STATUS_WIDTH, g.textWidth(view.status()) + ": " + view.status());
-        // swinging out, it is longer: the header gives a long status a line of its own, within the window
+        // swinging out it is longer, yet within the window: the header gives a long status a line of its own
         for (int i = 0; i < 6; i++) {
             click(50 + 70 * i, i % 2 == 0 ? 150 : 450);
         }
         curve.key('g', 0, 0);
         assertTrue(view.status().contains("swings out"), view.status());
         assertTrue(g.textWidth(view.status()) <= Sketch.SIZE - 2 * 10, g.textWidth(view.status()) + ": " + view.status());
+        // the message that it swings out fits one line of the window
+        assertTrue(g.textWidth(curve.message()) <= Sketch.SIZE - 2 * 10, curve.message());
         g.endDraw();
     }
 }

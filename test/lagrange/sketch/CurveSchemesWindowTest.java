@@ -1,0 +1,105 @@
+package lagrange.sketch;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import lagrange.Subdivision;
+import lagrange.curve.Scheme;
+import lagrange.curve.SubdivisionCurve;
+import lagrange.mode.Area;
+import org.junit.jupiter.api.Test;
+import processing.data.JSONObject;
+
+/** The curve mode's three curves in the real window: keys 'u', 'j', ']', 'g', then a snap. */
+class CurveSchemesWindowTest {
+
+    private static final int[][] CLICKS = {{80, 470}, {150, 220}, {260, 330}, {360, 150}, {470, 300}, {540, 480}};
+    /** Farther than this from every other curve, a curve's pixel can only be its own colour. */
+    private static final double APART = 8;
+
+    @Test
+    void sixClicksAndTheSchemeKeysSnapThreeCurvesInTheirColours() throws Exception {
+        try (RealWindow window = new RealWindow()) {
+            window.key("Tab");
+            for (int[] click : CLICKS) {
+                window.click(click[0], click[1]);
+            }
+            window.key("u");
+            window.key("j");
+            window.key("bracketright");
+            window.key("g");
+            window.key("p");
+
+            JSONObject data = RealWindow.json(window.awaitPicture("P000.json"));
+            BufferedImage image = RealWindow.image(window.awaitPicture("P000.jpg"));
+            assertEquals("curve by subdivision", data.getString("mode"));
+            assertEquals("centripetal", data.getString("parametrization"));
+            assertTrue(data.getJSONObject("jSpline").getBoolean("shown"));
+            assertEquals(0.75, data.getJSONObject("jSpline").getDouble("s"));
+            assertTrue(data.getJSONObject("global").getBoolean("shown"));
+            assertEquals(CLICKS.length, data.getJSONArray("points").size());
+
+            // the same curves, from a model given the same points and keys
+            SubdivisionCurve model = new SubdivisionCurve(new Area(0, 0, Sketch.SIZE - 1, Sketch.SIZE - 1));
+            for (int[] c : CLICKS) {
+                model.press(c[0], c[1]);
+                model.release();
+            }
+            for (char key : "uj]g".toCharArray()) {
+                model.key(key, 0, 0);
+            }
+            assertEquals(Subdivision.Parametrization.CENTRIPETAL, model.settings().parametrization());
+            for (Scheme scheme : Scheme.values()) {
+                int checked = 0;
+                double[][] points = model.curves().points(scheme);
+                for (int k = 1; k < points.length; k += 2) {
+                    int x = (int) Math.round(points[k][0]);
+                    int y = (int) Math.round(points[k][1]);
+                    if (!clear(model, scheme, points[k], x, y)) {
+                        continue;
+                    }
+                    assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), x, y, 2,
+                            SubdivisionCurveView.colour(scheme), Pixels.TOLERANCE), scheme + " at sample " + k);
+                    checked++;
+                }
+                assertTrue(checked >= 5, scheme + ": only " + checked + " samples apart from the rest");
+            }
+        }
+    }
+
+    /** In the window's drawing area, off the disks, the legend and every other curve. */
+    private static boolean clear(SubdivisionCurve model, Scheme scheme, double[] p, int x, int y) {
+        if (y < 100 || y > 500 || x < 10 || x > Sketch.SIZE - 10
+                || y < CurveLegend.TOP + 4 * CurveLegend.LINE && x > Sketch.SIZE / 2) {
+            return false;
+        }
+        for (int[] c : CLICKS) {
+            if (Math.hypot(c[0] - x, c[1] - y) < NumberedDisk.DIAMETER) {
+                return false;
+            }
+        }
+        for (Scheme other : Scheme.values()) {
+            if (other != scheme) {
+                double[][] drawn = model.curves().points(other);
+                for (int k = 1; k < drawn.length; k++) {
+                    if (toSegment(p, drawn[k - 1], drawn[k]) < APART) {
+                        return false;
+                    }
+                }
+            }
+        }
+        assertFalse(Double.isNaN(p[0]));
+        return true;
+    }
+
+    /** The distance from p to the chord a-b, as drawn. */
+    private static double toSegment(double[] p, double[] a, double[] b) {
+        double dx = b[0] - a[0];
+        double dy = b[1] - a[1];
+        double squared = dx * dx + dy * dy;
+        double along = squared == 0 ? 0 : Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / squared));
+        return Math.hypot(p[0] - a[0] - along * dx, p[1] - a[1] - along * dy);
+    }
+}
