@@ -7,8 +7,6 @@ package lagrange.curve;
  */
 public final class Clipping {
 
-    private static final int SIDES = 4;
-
     private Clipping() {
     }
 
@@ -21,41 +19,37 @@ public final class Clipping {
             double left, double top, double right, double bottom, double[] out) {
         double dx = x1 - x0;
         double dy = y1 - y0;
-        // the segment is (x0, y0) + u (dx, dy) for u in [enter, leave]; each side, p u <= q,
-        // narrows the range: with p < 0 the segment enters at u = q / p, with p > 0 it leaves
-        // there, with p = 0 it runs parallel to the side, inside it when q >= 0
-        double enter = 0;
-        double leave = 1;
-        for (int side = 0; side < SIDES; side++) {
-            double p = switch (side) {
-                case 0 -> -dx;
-                case 1 -> dx;
-                case 2 -> -dy;
-                default -> dy;
-            };
-            double q = switch (side) {
-                case 0 -> x0 - left;
-                case 1 -> right - x0;
-                case 2 -> y0 - top;
-                default -> bottom - y0;
-            };
-            if (p == 0) {
-                if (q < 0) {
-                    return false;
-                }
-            } else if (p < 0) {
-                enter = Math.max(enter, q / p);
-            } else {
-                leave = Math.min(leave, q / p);
-            }
-        }
+        // the segment is (x0, y0) + u (dx, dy) for u in [enter, leave]: the range inside both slabs
+        double enter = Math.max(0, Math.max(entry(x0, dx, left, right), entry(y0, dy, top, bottom)));
+        double leave = Math.min(1, Math.min(exit(x0, dx, left, right), exit(y0, dy, top, bottom)));
         if (enter > leave) {
             return false;
         }
-        out[0] = enter == 0 ? x0 : x0 + enter * dx;
-        out[1] = enter == 0 ? y0 : y0 + enter * dy;
+        // u = 0 gives x0 exactly; u = 1 would give x0 + (x1 - x0), which rounding may move off x1
+        out[0] = x0 + enter * dx;
+        out[1] = y0 + enter * dy;
         out[2] = leave == 1 ? x1 : x0 + leave * dx;
         out[3] = leave == 1 ? y1 : y0 + leave * dy;
         return true;
+    }
+
+    /** Where p0 + u d enters the slab low..high; with d = 0, -infinity inside it, +infinity outside. */
+    private static double entry(double p0, double d, double low, double high) {
+        if (d == 0) {
+            return within(p0, low, high) ? Double.NEGATIVE_INFINITY : Double.POSITIVE_INFINITY;
+        }
+        return Math.min((low - p0) / d, (high - p0) / d);
+    }
+
+    /** Where p0 + u d leaves the slab low..high; with d = 0, +infinity inside it, -infinity outside. */
+    private static double exit(double p0, double d, double low, double high) {
+        if (d == 0) {
+            return within(p0, low, high) ? Double.POSITIVE_INFINITY : Double.NEGATIVE_INFINITY;
+        }
+        return Math.max((low - p0) / d, (high - p0) / d);
+    }
+
+    private static boolean within(double p, double low, double high) {
+        return p >= low && p <= high;
     }
 }

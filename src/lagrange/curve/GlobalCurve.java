@@ -49,10 +49,10 @@ final class GlobalCurve {
             ys[k] = p[1];
             k++;
         }
-        for (int edge = 0; edge + 1 < distinct; edge++) {
-            for (int step = 0; step < samplesPerEdge; step++) {
-                at[edge * samplesPerEdge + step] = ts[edge] + (ts[edge + 1] - ts[edge]) * step / samplesPerEdge;
-            }
+        // every sample but the last lies in an edge, at an equal step of its t-interval
+        for (int s = 0; s + 1 < at.length; s++) {
+            int edge = s / samplesPerEdge;
+            at[s] = ts[edge] + (ts[edge + 1] - ts[edge]) * (s % samplesPerEdge) / samplesPerEdge;
         }
         if (distinct > 0) {
             at[at.length - 1] = ts[distinct - 1];
@@ -87,7 +87,8 @@ final class GlobalCurve {
         xs = new double[distinct];
         ys = new double[distinct];
         samplesPerEdge = distinct < 2 ? 1 : Math.max(MIN_SAMPLES_PER_EDGE, SAMPLES / (distinct - 1));
-        int count = distinct == 0 ? 0 : (distinct - 1) * samplesPerEdge + 1;
+        // one sample per step of every edge and one at the end; no points give -1 * 1 + 1 = 0
+        int count = (distinct - 1) * samplesPerEdge + 1;
         at = new double[count];
         sampledX = new double[count];
         sampledY = new double[count];

@@ -16,14 +16,14 @@ final class MovedParts {
     private double[][] atPress = new double[0][];
     private boolean[] moved = new boolean[0];
     private boolean holding;
+    /** Whether the curve compared last had another number of samples than at the press. */
+    private boolean allMoved;
     private int presses;
 
     /** Keeps a copy of {@code curve} as it is at the press, in arrays reused from press to press. */
     void press(double[][] curve) {
         if (atPress.length != curve.length) {
             atPress = new double[curve.length][2];
-        }
-        if (moved.length < curve.length) {
             moved = new boolean[curve.length];
         }
         for (int k = 0; k < curve.length; k++) {
@@ -31,6 +31,7 @@ final class MovedParts {
             atPress[k][1] = curve[k][1];
             moved[k] = false;
         }
+        allMoved = false;
         holding = true;
         presses++;
     }
@@ -50,19 +51,18 @@ final class MovedParts {
      * When a merge changed the number of samples, no sample matches one at the press: all moved.
      */
     void compare(double[][] curve) {
-        if (moved.length < curve.length) {
-            moved = new boolean[curve.length];
+        allMoved = curve.length != atPress.length;
+        if (allMoved) {
+            return;
         }
-        boolean sameLength = curve.length == atPress.length;
         for (int k = 0; k < curve.length; k++) {
-            moved[k] = !sameLength
-                    || Math.hypot(curve[k][0] - atPress[k][0], curve[k][1] - atPress[k][1]) > MOVED;
+            moved[k] = Math.hypot(curve[k][0] - atPress[k][0], curve[k][1] - atPress[k][1]) > MOVED;
         }
     }
 
     /** Whether sample k moved since the press, as of the last {@link #compare}. */
     boolean moved(int k) {
-        return holding && moved[k];
+        return holding && (allMoved || moved[k]);
     }
 
     /** The curve as it was at the last press, in arrays reused by the next press. */

@@ -35,7 +35,8 @@ public final class Polyline {
         int count = 1;
         int anchor = 0;
         for (int k = 1; k < points.length; k++) {
-            if (k - anchor > 1 && (k - anchor > maxRun || strays(points, anchor, k, tolerance))) {
+            // with nothing between anchor and k neither holds: maxRun >= 1 and no point strays
+            if (k - anchor > maxRun || strays(points, anchor, k, tolerance)) {
                 kept[count++] = k - 1;
                 anchor = k - 1;
             }

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 
@@ -62,5 +63,31 @@ class ClippingTest {
     })
     void aSegmentOutsideShowsNothing(double x0, double y0, double x1, double y1) {
         assertFalse(Clipping.segment(x0, y0, x1, y1, LEFT, TOP, RIGHT, BOTTOM, new double[4]));
+    }
+
+    @Test
+    void aSegmentTouchingACornerShowsThatPoint() {
+        double[] out = new double[4];
+        assertTrue(Clipping.segment(90, 60, 110, 40, LEFT, TOP, RIGHT, BOTTOM, out));
+        assertArrayEquals(new double[] {100, 50, 100, 50}, out, 1e-12);
+    }
+
+    @Test
+    void theEndsInsideAreKeptExactlyWhereRoundingWouldMoveThem() {
+        // 1 + (1e-16 - 1) is not 1e-16 in double: an end inside must be the input's own
+        double[] out = new double[4];
+        assertTrue(Clipping.segment(1, 1, 1e-16, 1e-16, LEFT, TOP, RIGHT, BOTTOM, out));
+        assertArrayEquals(new double[] {1, 1, 1e-16, 1e-16}, out, 0);
+        assertTrue(1 + (1e-16 - 1) != 1e-16, "the case must need the exact end");
+    }
+
+    @Test
+    void aSegmentAlongASideIsInside() {
+        double[] out = new double[4];
+        assertTrue(Clipping.segment(0, 10, 0, 40, LEFT, TOP, RIGHT, BOTTOM, out));
+        assertArrayEquals(new double[] {0, 10, 0, 40}, out, 0);
+        assertTrue(Clipping.segment(100, 10, 100, 40, LEFT, TOP, RIGHT, BOTTOM, out));
+        assertTrue(Clipping.segment(10, 0, 40, 0, LEFT, TOP, RIGHT, BOTTOM, out));
+        assertTrue(Clipping.segment(10, 50, 40, 50, LEFT, TOP, RIGHT, BOTTOM, out));
     }
 }

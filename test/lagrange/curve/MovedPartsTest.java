@@ -25,6 +25,9 @@ class MovedPartsTest {
         parts.press(pressed);
         assertTrue(parts.holding());
         assertFalse(parts.moved(0), "nothing moved before a comparison");
+        double[][] exactly = curve(0, MovedParts.MOVED, 0, 0);
+        parts.compare(exactly);
+        assertFalse(parts.moved(1), "exactly the threshold is no move");
         double below = MovedParts.MOVED / 2;
         double above = MovedParts.MOVED * 2;
         parts.compare(curve(0, below, -above, above));
@@ -65,6 +68,8 @@ class MovedPartsTest {
         }
         parts.compare(curve(0));
         assertTrue(parts.moved(0));
+        parts.compare(curve(0, 0, 0));
+        assertFalse(parts.moved(0), "as long again: compared sample by sample");
     }
 
     @Test

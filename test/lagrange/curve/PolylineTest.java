@@ -85,4 +85,42 @@ class PolylineTest {
         assertThrows(IllegalArgumentException.class, () -> Polyline.simplify(line(5), 1, TOLERANCE, 0, room));
         assertEquals(0, Polyline.simplify(new double[0][], 1, TOLERANCE, 4, room));
     }
+
+    @ParameterizedTest(name = "{0}")
+    @CsvSource({
+        // a point behind the chord's start, on its line: 5 from the segment, 0 from the line
+        "'behind the start', -5, 0, 1",
+        // beyond the chord's end, on its line
+        "'beyond the end', 15, 0, 1",
+        // beside the chord: just inside the tolerance and just past it
+        "'0.2 beside', 5, 0.2, 0",
+        "'0.3 beside', 5, 0.3, 1",
+        "'0.2 on the other side', 5, -0.2, 0",
+        "'0.3 on the other side', 5, -0.3, 1",
+        // exactly the tolerance away is not farther than it
+        "'exactly the tolerance', 5, 0.25, 0",
+    })
+    void aPointIsKeptWhenItsDistanceToTheChordExceedsTheToleranceOnEitherSide(String where, double x, double y,
+            int keptBetween) {
+        double[][] points = {{0, 0}, {x, y}, {10, 0}};
+        int[] kept = new int[3];
+        int count = Polyline.simplify(points, 100, TOLERANCE, 100, kept);
+        assertEquals(2 + keptBetween, count, where);
+    }
+
+    @Test
+    void aChordThatReturnsToItsStartMeasuresFromThatPoint() {
+        // the chord from point 0 to point 2 has no length: point 1, 10 away, must be kept
+        double[][] points = {{0, 0}, {10, 0}, {0, 0}};
+        int[] kept = new int[3];
+        assertEquals(3, Polyline.simplify(points, 100, TOLERANCE, 100, kept));
+    }
+
+    @Test
+    void theSmallestKeepEveryAndMaxRunAreAllowed() {
+        int[] kept = new int[4];
+        assertEquals(4, Polyline.simplify(line(4), 1, TOLERANCE, 100, kept), "keepEvery 1 keeps every point");
+        assertEquals(4, Polyline.simplify(line(4), 100, TOLERANCE, 1, kept), "maxRun 1 keeps every point");
+        assertEquals(0, Polyline.simplify(new double[0][], 1, Double.MIN_VALUE, 1, kept), "any positive tolerance");
+    }
 }

@@ -185,4 +185,26 @@ class SubdivisionCurveTest {
         assertEquals(202, curve.x(2), "point 2, on top, moves with the spot grabbed");
         assertEquals(500, curve.y(2));
     }
+
+    @Test
+    void aPressExactlyOnTheRimOfADiskGrabsIt() {
+        click(100, 100);
+        click(100 + SubdivisionCurve.GRAB_RADIUS, 100);
+        assertEquals(1, curve.size(), "the rim is part of the disk");
+        click(100, 100 + SubdivisionCurve.GRAB_RADIUS + 1);
+        assertEquals(2, curve.size(), "a pixel beyond it adds a point");
+    }
+
+    @Test
+    void withTwoPointsTheHintGoesAndTheModeSaysItsNameAndKeys() {
+        click(100, 100);
+        assertTrue(curve.message().startsWith("click"), "one point: the hint stays");
+        click(200, 100);
+        assertEquals("", curve.message());
+        assertEquals("curve by subdivision", curve.name());
+        assertEquals(2, curve.help().split("\n").length);
+        for (String key : new String[] {"click:", "r / R:", "u:", "j:", "[ / ]:", "g:", "BACKSPACE:", "SPACE:"}) {
+            assertTrue(curve.help().contains(key), key);
+        }
+    }
 }
