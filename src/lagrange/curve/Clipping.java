@@ -33,10 +33,13 @@ public final class Clipping {
         return true;
     }
 
-    /** Where p0 + u d enters the slab low..high; with d = 0, -infinity inside it, +infinity outside. */
+    /**
+     * Where p0 + u d enters the slab low..high; with d = 0 it enters no later than u = 0 (whether
+     * it is inside at all, {@link #exit} tells).
+     */
     private static double entry(double p0, double d, double low, double high) {
         if (d == 0) {
-            return within(p0, low, high) ? Double.NEGATIVE_INFINITY : Double.POSITIVE_INFINITY;
+            return 0;
         }
         return Math.min((low - p0) / d, (high - p0) / d);
     }

@@ -92,6 +92,9 @@ class PolylineTest {
         "'behind the start', -5, 0, 1",
         // beyond the chord's end, on its line
         "'beyond the end', 15, 0, 1",
+        // just behind the start or beyond the end: within the tolerance of that end
+        "'just behind the start', -0.1, 0, 0",
+        "'just beyond the end', 10.1, 0, 0",
         // beside the chord: just inside the tolerance and just past it
         "'0.2 beside', 5, 0.2, 0",
         "'0.3 beside', 5, 0.3, 1",
@@ -106,6 +109,14 @@ class PolylineTest {
         int[] kept = new int[3];
         int count = Polyline.simplify(points, 100, TOLERANCE, 100, kept);
         assertEquals(2 + keptBetween, count, where);
+    }
+
+    @Test
+    void beyondTheEndOfASlantedChordTheDistanceIsToThatEnd() {
+        // 0.1 beyond (10, 10) along x and y: 0.14 from the end, kept out; 0.3 beyond: 0.42, kept
+        int[] kept = new int[3];
+        assertEquals(2, Polyline.simplify(new double[][] {{0, 0}, {10.1, 10.1}, {10, 10}}, 100, TOLERANCE, 100, kept));
+        assertEquals(3, Polyline.simplify(new double[][] {{0, 0}, {10.3, 10.3}, {10, 10}}, 100, TOLERANCE, 100, kept));
     }
 
     @Test
