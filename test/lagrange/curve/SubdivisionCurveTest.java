@@ -149,19 +149,62 @@ class SubdivisionCurveTest {
         click(100, 100);
         click(200, 300);
         click(400, 250);
+        // each click's press refines once: it keeps the curve as it is, to show what a drag moves
+        int afterClicks = curve.curves().computations;
+        assertEquals(3, afterClicks);
         for (int frame = 0; frame < 5; frame++) {
             curve.refined();
         }
-        assertEquals(1, curve.computations);
+        assertEquals(afterClicks, curve.curves().computations, "frames without an edit cost nothing");
         curve.press(400, 250);
         curve.refined();
-        assertEquals(1, curve.computations, "grabbing a point changes nothing");
+        assertEquals(afterClicks, curve.curves().computations, "grabbing a point changes nothing");
         curve.drag(410, 250);
         curve.drag(420, 250);
         curve.refined();
-        assertEquals(2, curve.computations, "two drags in one frame: one refinement");
+        assertEquals(afterClicks + 1, curve.curves().computations, "two drags in one frame: one refinement");
         curve.key('R', 0, 0);
         curve.refined();
-        assertEquals(3, curve.computations);
+        assertEquals(afterClicks + 2, curve.curves().computations);
+    }
+
+    @Test
+    void aPressOnStackedPointsGrabsTheOneDrawnOnTop() {
+        click(100, 100);
+        click(300, 300);
+        click(400, 100);
+        // point 2 dragged onto point 0: the disks are drawn in order, so point 2's is on top
+        curve.press(400, 100);
+        curve.drag(104, 100);
+        curve.release();
+        curve.press(102, 100);
+        curve.drag(200, 500);
+        curve.release();
+        assertEquals(100, curve.x(0), "point 0, underneath, stays");
+        assertEquals(100, curve.y(0));
+        assertEquals(202, curve.x(2), "point 2, on top, moves with the spot grabbed");
+        assertEquals(500, curve.y(2));
+    }
+
+    @Test
+    void aPressExactlyOnTheRimOfADiskGrabsIt() {
+        click(100, 100);
+        click(100 + SubdivisionCurve.GRAB_RADIUS, 100);
+        assertEquals(1, curve.size(), "the rim is part of the disk");
+        click(100, 100 + SubdivisionCurve.GRAB_RADIUS + 1);
+        assertEquals(2, curve.size(), "a pixel beyond it adds a point");
+    }
+
+    @Test
+    void withTwoPointsTheHintGoesAndTheModeSaysItsNameAndKeys() {
+        click(100, 100);
+        assertTrue(curve.message().startsWith("click"), "one point: the hint stays");
+        click(200, 100);
+        assertEquals("", curve.message());
+        assertEquals("curve by subdivision", curve.name());
+        assertEquals(2, curve.help().split("\n").length);
+        for (String key : new String[] {"click:", "r / R:", "u:", "j:", "[ / ]:", "g:", "BACKSPACE:", "SPACE:"}) {
+            assertTrue(curve.help().contains(key), key);
+        }
     }
 }
