@@ -48,6 +48,33 @@ public final class AnimationModel implements Mode {
         track = animation.track();
     }
 
+    /**
+     * Opens a saved animation: its keyframes by the track's rules ({@link KeyframeTrack#restore}),
+     * its scheme, playing state, selection and time (clamped into the keyframes' times, as after
+     * any edit). Returns "" or what was refused; a refused state changes nothing.
+     */
+    public String restore(AnimationState state) {
+        if (state.selected() < -1 || state.selected() >= state.keyframes().size()) {
+            return "selected is " + state.selected() + ": it must be a keyframe, 0 to "
+                    + (state.keyframes().size() - 1) + ", or none";
+        }
+        String refused = track.restore(state.keyframes());
+        if (refused.isEmpty()) {
+            grab.end();
+            refusal = "";
+            selected = state.selected();
+            if (scheme() != state.scheme()) {
+                animation.toggleScheme();
+            }
+            if (isPlaying() != state.playing()) {
+                animation.playback().toggle();
+            }
+            animation.playback().seek(state.time());
+            animation.rebuild();
+        }
+        return refused;
+    }
+
     @Override
     public String name() {
         return "animation";

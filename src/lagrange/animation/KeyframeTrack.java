@@ -33,6 +33,54 @@ public final class KeyframeTrack {
         this.area = area;
     }
 
+    /**
+     * Replaces every keyframe by these, centres clamped into the area; or says why not and
+     * changes nothing: more than {@link #MAX_KEYFRAMES}, a centre a click could not have placed
+     * (outside the area grown by {@link KeyframeStyle#DEFAULT_RADIUS}), a radius below
+     * {@link #MIN_RADIUS}, a channel outside 0..255, or times not on the grid, below 0 or not
+     * strictly increasing.
+     */
+    public String restore(List<Keyframe> newKeyframes) {
+        if (newKeyframes.size() > MAX_KEYFRAMES) {
+            return "at most " + MAX_KEYFRAMES + " keyframes, not " + newKeyframes.size();
+        }
+        List<Keyframe> restored = new ArrayList<>();
+        for (Keyframe k : newKeyframes) {
+            String refused = refusal(restored.size(), k, restored.isEmpty() ? null : restored.get(restored.size() - 1));
+            if (!refused.isEmpty()) {
+                return refused;
+            }
+            restored.add(k.withPosition(area.clampX(k.x()), area.clampY(k.y())));
+        }
+        keyframes.clear();
+        keyframes.addAll(restored);
+        return "";
+    }
+
+    /** Why keyframe i, after {@code previous} (null for the first), breaks a rule; or "". */
+    private String refusal(int i, Keyframe k, Keyframe previous) {
+        if (!area.contains(k.x(), k.y(), KeyframeStyle.DEFAULT_RADIUS)) {
+            return "keyframe " + i + " at (" + k.x() + ", " + k.y() + ") is far off the window";
+        }
+        if (!(k.radius() >= MIN_RADIUS)) {
+            return "keyframe " + i + " has radius " + k.radius() + ": at least " + MIN_RADIUS;
+        }
+        try {
+            Keyframe.userMade(k.time(), k.x(), k.y(), k.radius(), k.red(), k.green(), k.blue(), k.angle());
+        } catch (IllegalArgumentException channel) {
+            return "keyframe " + i + ": " + channel.getMessage();
+        }
+        if (k.time() < 0 || onGrid(k.time()) != k.time()) {
+            return "keyframe " + i + " at " + k.time() + " s: times are at or after 0, on a grid of "
+                    + 1.0 / STEPS_PER_SECOND + " s";
+        }
+        if (previous != null && !(k.time() > previous.time())) {
+            return "keyframe " + i + " at " + k.time() + " s is not after keyframe " + (i - 1) + " at "
+                    + previous.time() + " s: times stay distinct and in order";
+        }
+        return "";
+    }
+
     /** A snapshot of the keyframes in time order (unmodifiable). */
     public List<Keyframe> keyframes() {
         return List.copyOf(keyframes);

@@ -43,6 +43,33 @@ public final class SubdivisionCurve implements Mode {
         this.area = area;
     }
 
+    /**
+     * Opens a saved curve: its points and level, by the curve's own rules (a point that a click
+     * could not have added, outside the area grown by {@link #GRAB_RADIUS}, is refused; the rest
+     * are clamped in; the level stays in 0..{@link Subdivision#MAX_LEVELS}). Returns "" or what
+     * was refused; a refused state changes nothing. It applies what this curve holds; the
+     * state's parametrization, J-spline and global curve are for the schemes that draw them.
+     */
+    public String restore(CurveState state) {
+        if (state.levels() < 0 || state.levels() > Subdivision.MAX_LEVELS) {
+            return "levels is " + state.levels() + ": the level of subdivision stays between 0 and "
+                    + Subdivision.MAX_LEVELS;
+        }
+        for (int i = 0; i < state.points().size(); i++) {
+            CurveState.Point p = state.points().get(i);
+            if (!area.contains(p.x(), p.y(), GRAB_RADIUS)) {
+                return "point " + i + " at (" + p.x() + ", " + p.y() + ") is far off the window";
+            }
+        }
+        edit(() -> {
+            points.clear();
+            state.points().forEach(p -> points.add(new double[] {area.clampX(p.x()), area.clampY(p.y())}));
+        });
+        levels = state.levels();
+        notice = "";
+        return "";
+    }
+
     @Override
     public String name() {
         return "curve by subdivision";

@@ -30,6 +30,45 @@ final class Constraints {
         n = count;
     }
 
+    /**
+     * A point of a file this far outside the area (a disk's radius) is clamped in, as a click
+     * there would be; farther off, it was never on this window, and the file is refused.
+     */
+    static final double RESTORE_SLACK = 10;
+
+    /**
+     * Replaces every constraint by these, clamped into the area, the first {@code used} in use;
+     * or says why not and changes nothing: none or more than {@link #MAX}, a point far off the
+     * area, two on one t (as '.' refuses), or {@code used} outside 1..count.
+     */
+    String restore(double[] newTs, double[] newYs, int used) {
+        if (newTs.length < 1 || newTs.length > MAX) {
+            return "a plot has 1 to " + MAX + " points (keys 0-9), not " + newTs.length;
+        }
+        for (int i = 0; i < newTs.length; i++) {
+            if (!area.contains(newTs[i], newYs[i], RESTORE_SLACK)) {
+                return "constraint " + i + " at (" + format(newTs[i]) + ", " + format(newYs[i])
+                        + ") is far off the window";
+            }
+            for (int k = 0; k < i; k++) {
+                if (area.clampX(newTs[k]) == area.clampX(newTs[i])) {
+                    return "constraints " + k + " and " + i + " have the same t = " + format(area.clampX(newTs[i]))
+                            + ": no polynomial goes through both";
+                }
+            }
+        }
+        if (used < 1 || used > newTs.length) {
+            return "n is " + used + ": it must be 1 to " + newTs.length + ", the number of constraints";
+        }
+        for (int i = 0; i < newTs.length; i++) {
+            ts[i] = area.clampX(newTs[i]);
+            ys[i] = area.clampY(newYs[i]);
+        }
+        count = newTs.length;
+        n = used;
+        return "";
+    }
+
     int n() {
         return n;
     }

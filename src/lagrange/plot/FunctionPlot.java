@@ -52,6 +52,31 @@ public final class FunctionPlot implements Mode {
         curve = new double[columns];
     }
 
+    /**
+     * Opens a saved plot: its constraints, n, selection and method, by the plot's own rules
+     * ({@link Constraints#restore}: the clamps and refusals the mouse and '.' get). Returns "" or
+     * what was refused; a refused state changes nothing. It applies what this plot holds; the
+     * state's pyramid is for the view that shows it.
+     */
+    public String restore(PlotState state) {
+        int used = state.n();
+        boolean nFits = used >= 1 && used <= state.constraints().size();
+        if (nFits && (state.selected() < -1 || state.selected() >= used)) {
+            return "selected is " + state.selected() + ": it must be a point in use, 0 to " + (used - 1) + ", or none";
+        }
+        String refused = constraints.restore(
+                state.constraints().stream().mapToDouble(PlotState.Constraint::t).toArray(),
+                state.constraints().stream().mapToDouble(PlotState.Constraint::y).toArray(), used);
+        if (refused.isEmpty()) {
+            selected = state.selected();
+            method = state.method();
+            notice = "";
+            grab.end();
+            stale = true;
+        }
+        return refused;
+    }
+
     @Override
     public String name() {
         return "function plot";
