@@ -185,9 +185,10 @@ final class AnimationView implements View {
                     .setDouble("red", k.red())
                     .setDouble("green", k.green())
                     .setDouble("blue", k.blue())
-                    .setDouble("angle", k.angle()));
+                    .setDouble("angleRadians", k.angle()));
         }
         return new JSONObject()
+                .setInt("format", lagrange.files.SnapshotReader.FORMAT)
                 .setString("mode", animation.name())
                 .setString("scheme", animation.scheme().label())
                 .setDouble("time", animation.time())

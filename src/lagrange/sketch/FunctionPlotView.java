@@ -85,6 +85,7 @@ final class FunctionPlotView implements View {
             constraints.append(new JSONObject().setDouble("t", plot.t(i)).setDouble("y", plot.y(i)));
         }
         return new JSONObject()
+                .setInt("format", lagrange.files.SnapshotReader.FORMAT)
                 .setString("mode", plot.name())
                 .setJSONArray("constraints", constraints)
                 .setInt("n", plot.n())

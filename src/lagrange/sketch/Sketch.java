@@ -1,8 +1,10 @@
 package lagrange.sketch;
 
+import java.io.File;
 import java.util.List;
 import lagrange.animation.AnimationModel;
 import lagrange.curve.SubdivisionCurve;
+import lagrange.files.DataFiles;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
 import lagrange.plot.FunctionPlot;
@@ -22,6 +24,7 @@ public class Sketch extends PApplet {
     private Snapshots snapshots;
     private String notice = "";
     private int lastMillis;
+    private Opener opener;
 
     public static void main(String[] args) {
         PApplet.main(Sketch.class, args);
@@ -36,7 +39,8 @@ public class Sketch extends PApplet {
     @Override
     public void setup() {
         Fonts fonts = new Fonts();
-        header = new Header(sketchFile("data"), this, fonts);
+        File data = DataFiles.folder(sketchFile(""));
+        header = new Header(data, this, fonts);
         surface.setTitle(header.title);
         snapshots = new Snapshots(sketchFile("pictures"));
         Area points = Header.freeArea(width, height, NumberedDisk.DIAMETER / 2);
@@ -44,6 +48,20 @@ public class Sketch extends PApplet {
                 new FunctionPlotView(new FunctionPlot(width, points), fonts),
                 new SubdivisionCurveView(new SubdivisionCurve(points), fonts),
                 new AnimationView(new AnimationModel(AnimationView.keyframeArea(width, height)), fonts, width, height));
+        // the one argument after the class name: a snapshot's or an example's JSON to open
+        opener = new Opener(new File(data, "examples"), sketchFile("pictures"), views);
+        if (args != null && args.length > 0) {
+            show(opener.open(new File(args[0])));
+        }
+    }
+
+    /** Says what opening a file did, and goes to its mode if it opened. */
+    private void show(Opener.Opened opened) {
+        notice = opened.message();
+        if (opened.view() >= 0) {
+            mode().release();
+            current = opened.view();
+        }
     }
 
     private Mode mode() {
@@ -90,6 +108,8 @@ public class Sketch extends PApplet {
             current = (current + 1) % views.size();
         } else if (key == 'p') {
             notice = snapshots.snap(g, views.get(current).snapshot());
+        } else if (key == 'o') {
+            show(opener.next());
         } else if (key != CODED) {
             mode().key(key, mouseX, mouseY);
         } else if (arrow(keyCode) != null) {

@@ -96,6 +96,7 @@ final class SubdivisionCurveView implements View {
             points.append(new JSONObject().setDouble("x", curve.x(i)).setDouble("y", curve.y(i)));
         }
         return new JSONObject()
+                .setInt("format", lagrange.files.SnapshotReader.FORMAT)
                 .setString("mode", curve.name())
                 .setJSONArray("points", points)
                 .setInt("levels", curve.levels());
