@@ -49,7 +49,7 @@ class AnimationWindowTest {
                 channels[0][i] = k.getDouble("red");
                 channels[1][i] = k.getDouble("green");
                 channels[2][i] = k.getDouble("blue");
-                angles[i] = k.getDouble("angle");
+                angles[i] = k.getDouble("angleRadians");
                 assertEquals(i, times[i], 1e-12, "keyframes one second apart");
                 assertEquals(CLICKS[i][0], xs[i]);
                 assertEquals(CLICKS[i][1], ys[i]);
