@@ -71,6 +71,14 @@
   <build>
     <sourceDirectory>src</sourceDirectory>
     <testSourceDirectory>test</testSourceDirectory>
+    <resources>
+      <!-- data/ (author.json, pic.jpg, examples/) inside the jar as its built-in defaults, which
+           lagrange.files.DataFiles uses when the working folder has no data/ of its own -->
+      <resource>
+        <directory>data</directory>
+        <targetPath>data</targetPath>
+      </resource>
+    </resources>
     <testResources>
       <testResource>
         <directory>test</directory>
@@ -126,6 +134,49 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-deploy-plugin</artifactId>
         <version>3.1.2</version>
+      </plugin>
+      <plugin>
+        <!-- mvn -q package: target/lagrange-neville.jar, the sketch and Processing's core in one
+             jar for java -jar. Left out, as the Java2D renderer runs without them: JOGL and
+             gluegen (OpenGL, with their native libraries for every platform) and the Kotlin
+             standard library, which Processing's core declares and no class of it uses. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-shade-plugin</artifactId>
+        <version>3.6.2</version>
+        <executions>
+          <execution>
+            <phase>package</phase>
+            <goals><goal>shade</goal></goals>
+            <configuration>
+              <outputFile>${project.build.directory}/lagrange-neville.jar</outputFile>
+              <createDependencyReducedPom>false</createDependencyReducedPom>
+              <artifactSet>
+                <excludes>
+                  <exclude>org.jogamp.jogl:*</exclude>
+                  <exclude>org.jogamp.gluegen:*</exclude>
+                  <exclude>org.jetbrains.kotlin:*</exclude>
+                  <exclude>org.jetbrains:annotations</exclude>
+                </excludes>
+              </artifactSet>
+              <filters>
+                <filter>
+                  <artifact>org.processing:core</artifact>
+                  <excludes>
+                    <exclude>processing/opengl/**</exclude>
+                    <exclude>processing/webgpu/**</exclude>
+                    <exclude>icon/icon-1024.png</exclude>
+                    <exclude>icon/icon-512.png</exclude>
+                  </excludes>
+                </filter>
+              </filters>
+              <transformers>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
+                  <mainClass>lagrange.sketch.Sketch</mainClass>
+                </transformer>
+              </transformers>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <!-- 3.6.4 is the newest that runs on Maven 3.8.7 -->
