@@ -33,7 +33,7 @@ public final class OpenOrder {
         if (files.isEmpty()) {
             throw new IllegalArgumentException("no files to open");
         }
-        int at = files.indexOf(last);
+        int at = last == null ? -1 : files.indexOf(last);
         return files.get(at < 0 ? 0 : (at + 1) % files.size());
     }
 
