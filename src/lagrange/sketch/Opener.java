@@ -53,7 +53,7 @@ final class Opener {
         try {
             text = Files.readString(file.toPath(), StandardCharsets.UTF_8);
         } catch (IOException | RuntimeException unreadable) {
-            return refused(name, file.isFile() ? "cannot be read" : "does not exist");
+            return refused(name, file.exists() ? "cannot be read" : "does not exist");
         }
         Object tree;
         try {
