@@ -43,7 +43,8 @@ final class RealWindow implements AutoCloseable {
         Assumptions.assumeTrue(ready, "no DISPLAY or no xdotool: the real-window test is skipped");
     }
 
-    RealWindow() throws IOException, InterruptedException {
+    /** The sketch started with these arguments after its class name (a file to open). */
+    RealWindow(String... sketchArguments) throws IOException, InterruptedException {
         requireDisplay();
         folder = Files.createTempDirectory("lagrange-window-");
         pictures = Files.createDirectories(folder.resolve("pictures"));
@@ -55,7 +56,10 @@ final class RealWindow implements AutoCloseable {
                 new JSONObject().setString("title", title).setString("name", "Window Test").toString(),
                 StandardCharsets.UTF_8);
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        sketch = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), Sketch.class.getName())
+        List<String> command = new ArrayList<>(List.of(java, "-cp", System.getProperty("java.class.path"),
+                Sketch.class.getName()));
+        command.addAll(List.of(sketchArguments));
+        sketch = new ProcessBuilder(command)
                 .directory(folder.toFile())
                 .redirectErrorStream(true)
                 .redirectOutput(folder.resolve("sketch.log").toFile())

@@ -1,0 +1,64 @@
+package lagrange.sketch;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import processing.data.JSONArray;
+import processing.data.JSONObject;
+
+/** The real window opens a file given as its argument, and with 'o' the snapshot it just made. */
+class OpenWindowTest {
+
+    private static final Path EXAMPLE = Path.of("data", "examples", "4-practice-3-cubic-smoothing.json")
+            .toAbsolutePath();
+
+    @Test
+    void anExampleOpensByArgumentAndItsSnapshotByOSnapsAgainToTheSameJsonAndPicture() throws Exception {
+        try (RealWindow window = new RealWindow(EXAMPLE.toString())) {
+            window.key("x"); // a key no mode uses ends the "opened ..." notice, so both snaps show the same
+            window.key("p");
+            JSONObject first = RealWindow.json(window.awaitPicture("P000.json"));
+            BufferedImage firstPicture = RealWindow.image(window.awaitPicture("P000.jpg"));
+            JSONObject example = RealWindow.json(EXAMPLE);
+            assertEquals("function plot", first.getString("mode"));
+            JSONArray constraints = first.getJSONArray("constraints");
+            JSONArray expected = example.getJSONArray("constraints");
+            assertEquals(expected.size(), constraints.size());
+            for (int i = 0; i < expected.size(); i++) {
+                assertEquals(expected.getJSONObject(i).getDouble("t"), constraints.getJSONObject(i).getDouble("t"));
+                assertEquals(expected.getJSONObject(i).getDouble("y"), constraints.getJSONObject(i).getDouble("y"));
+            }
+
+            window.key("Tab"); // elsewhere first: 'o' must bring the plot back
+            window.key("o"); // data/ here holds no examples/: the one file is the snapshot just made
+            window.key("x");
+            window.key("p");
+            JSONObject second = RealWindow.json(window.awaitPicture("P001.json"));
+            BufferedImage secondPicture = RealWindow.image(window.awaitPicture("P001.jpg"));
+            assertEquals(first.toString(), second.toString());
+            int[] a = firstPicture.getRGB(0, 0, firstPicture.getWidth(), firstPicture.getHeight(), null, 0,
+                    firstPicture.getWidth());
+            int[] b = secondPicture.getRGB(0, 0, secondPicture.getWidth(), secondPicture.getHeight(), null, 0,
+                    secondPicture.getWidth());
+            assertArrayEquals(a, b, "the same frame, pixel for pixel");
+        }
+    }
+
+    @Test
+    void aMissingFileLeavesTheSketchStartedAndUsable() throws Exception {
+        try (RealWindow window = new RealWindow("no-such-file.json")) {
+            window.key("x");
+            window.key("p");
+            JSONObject data = RealWindow.json(window.awaitPicture("P000.json"));
+            assertEquals("function plot", data.getString("mode"));
+            assertEquals(5, data.getJSONArray("constraints").size(), "the lecture's five points, as always");
+            String log = Files.readString(window.folder.resolve("sketch.log"));
+            assertTrue(!log.contains("Exception"), log);
+        }
+    }
+}
