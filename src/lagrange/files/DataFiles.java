@@ -38,12 +38,15 @@ public final class DataFiles {
      */
     public static File folder(File working) {
         File own = new File(working, FOLDER);
-        File builtIn = own.isDirectory() ? null : builtIn();
+        File builtIn = own.isDirectory() ? null : builtIn(DataFiles.class.getResource("/" + FOLDER + "/" + MARKER));
         return builtIn == null ? own : builtIn;
     }
 
-    private static File builtIn() {
-        URL marker = DataFiles.class.getResource("/" + FOLDER + "/" + MARKER);
+    /**
+     * The data/ folder that holds {@code marker} (its author.json on the classpath): the folder
+     * itself on disk, or a plain copy of it when it lies in a jar; null when there is none.
+     */
+    static File builtIn(URL marker) {
         if (marker == null) {
             return null;
         }
@@ -74,11 +77,8 @@ public final class DataFiles {
         into.toFile().deleteOnExit();
         for (Path source : tree) {
             Path target = into.resolve(from.relativize(source).toString());
-            if (Files.isDirectory(source)) {
-                Files.createDirectories(target);
-            } else {
-                Files.copy(source, target, StandardCopyOption.REPLACE_EXISTING);
-            }
+            // a folder copies as an empty folder, which its entries, listed after it, then fill
+            Files.copy(source, target, StandardCopyOption.REPLACE_EXISTING);
             target.toFile().deleteOnExit();
         }
         return into.toFile();

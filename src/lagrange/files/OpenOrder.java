@@ -33,8 +33,9 @@ public final class OpenOrder {
         if (files.isEmpty()) {
             throw new IllegalArgumentException("no files to open");
         }
+        // a file not in the list is at -1, so the first comes next
         int at = last == null ? -1 : files.indexOf(last);
-        return files.get(at < 0 ? 0 : (at + 1) % files.size());
+        return files.get((at + 1) % files.size());
     }
 
     private static List<File> json(File folder, Comparator<File> order) {

@@ -2,6 +2,8 @@ package lagrange.files;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.File;
@@ -36,6 +38,21 @@ class DataFilesTest {
         // a data file where the folder should be is no folder of data
         Files.writeString(folder.resolve("data"), "not a folder");
         assertEquals(builtIn, DataFiles.folder(folder.toFile()));
+    }
+
+    @Test
+    void builtInDataInsideAJarIsReadFromAPlainCopy() throws IOException {
+        Path jar = folder.resolve("built.jar");
+        try (FileSystem zip = FileSystems.newFileSystem(URI.create("jar:" + jar.toUri()), Map.of("create", "true"))) {
+            Files.createDirectories(zip.getPath("/data"));
+            Files.writeString(zip.getPath("/data/author.json"), "{}");
+        }
+        File copy = DataFiles.builtIn(URI.create("jar:" + jar.toUri() + "!/data/author.json").toURL());
+        assertEquals("{}", Files.readString(new File(copy, "author.json").toPath()));
+        assertNotEquals(jar.getParent().toFile(), copy.getParentFile(), "a copy, not the jar's folder");
+        assertNull(DataFiles.builtIn(null));
+        assertNull(DataFiles.builtIn(URI.create("jar:" + folder.resolve("none.jar").toUri() + "!/data/author.json")
+                .toURL()), "an unreadable jar has none");
     }
 
     @Test

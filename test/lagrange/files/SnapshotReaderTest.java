@@ -153,7 +153,7 @@ class SnapshotReaderTest {
     }
 
     @Test
-    void aMissingOrWrongTypedFieldIsNamedByItsPath() {
+    void aMissingOrWrongTypedFieldIsNamedByItsPath() throws ReadProblem {
         assertProblem("", "not a JSON object", list(1, 2));
         assertProblem("n", "is missing", with(plot(), "n", REMOVE));
         assertProblem("n", "is null", with(plot(), "n", null));
@@ -161,6 +161,8 @@ class SnapshotReaderTest {
         assertProblem("n", "is true, not a number", with(plot(), "n", true));
         assertProblem("n", "whole number", with(plot(), "n", 2.5));
         assertProblem("n", "whole number", with(plot(), "n", 1e10));
+        assertProblem("n", "whole number", with(plot(), "n", 2147483648.0));
+        assertEquals(Integer.MAX_VALUE, plotOf(with(plot(), "n", 2147483647.0)).n(), "read; the plot refuses it");
         assertProblem("method", "is 3.0, not a text", with(plot(), "method", 3));
         assertProblem("method", "one of [recursive, iterative]", with(plot(), "method", "quick"));
         assertProblem("constraints", "is an object, not an array", with(plot(), "constraints", obj()));
