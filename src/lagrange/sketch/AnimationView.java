@@ -1,6 +1,7 @@
 package lagrange.sketch;
 
 import java.util.List;
+import lagrange.files.SnapshotReader;
 import lagrange.animation.AnimationModel;
 import lagrange.animation.Keyframe;
 import lagrange.animation.KeyframeBlend;
@@ -185,9 +186,10 @@ final class AnimationView implements View {
                     .setDouble("red", k.red())
                     .setDouble("green", k.green())
                     .setDouble("blue", k.blue())
-                    .setDouble("angle", k.angle()));
+                    .setDouble("angleRadians", k.angle()));
         }
         return new JSONObject()
+                .setInt("format", SnapshotReader.FORMAT)
                 .setString("mode", animation.name())
                 .setString("scheme", animation.scheme().label())
                 .setDouble("time", animation.time())

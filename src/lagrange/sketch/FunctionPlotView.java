@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import lagrange.files.SnapshotReader;
 import lagrange.Neville.Method;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
@@ -156,6 +157,7 @@ final class FunctionPlotView implements View {
             constraints.append(new JSONObject().setDouble("t", plot.t(i)).setDouble("y", plot.y(i)));
         }
         JSONObject json = new JSONObject()
+                .setInt("format", SnapshotReader.FORMAT)
                 .setString("mode", plot.name())
                 .setJSONArray("constraints", constraints)
                 .setInt("n", plot.n())

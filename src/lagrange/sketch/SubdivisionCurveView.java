@@ -2,6 +2,7 @@ package lagrange.sketch;
 
 import java.util.EnumMap;
 import java.util.Map;
+import lagrange.files.SnapshotReader;
 import lagrange.Subdivision;
 import lagrange.curve.CurveSettings;
 import lagrange.curve.Curves;
@@ -99,6 +100,7 @@ final class SubdivisionCurveView implements View {
         }
         CurveSettings settings = curve.settings();
         return new JSONObject()
+                .setInt("format", SnapshotReader.FORMAT)
                 .setString("mode", curve.name())
                 .setJSONArray("points", points)
                 .setInt("levels", curve.levels())
