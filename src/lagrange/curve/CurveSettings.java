@@ -53,6 +53,22 @@ public final class CurveSettings {
         return true;
     }
 
+    /**
+     * As a file left them: the t-values, s (to the nearest quarter within -1..3, as '[' and ']'
+     * keep it), and which of the J-spline and the global polynomial are shown.
+     */
+    void restore(Parametrization parametrization, double s, boolean jSplineShown, boolean globalShown) {
+        this.parametrization = parametrization;
+        quarters = (int) Math.max(MIN_QUARTERS, Math.min(Math.round(s / QUARTER), MAX_QUARTERS));
+        shown.retainAll(EnumSet.of(Scheme.LECTURE));
+        if (jSplineShown) {
+            shown.add(Scheme.J_SPLINE);
+        }
+        if (globalShown) {
+            shown.add(Scheme.GLOBAL);
+        }
+    }
+
     /** Whether {@code scheme} is drawn; the lecture's always is. */
     public boolean shows(Scheme scheme) {
         return shown.contains(scheme);

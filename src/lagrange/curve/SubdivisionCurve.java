@@ -2,6 +2,7 @@ package lagrange.curve;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import lagrange.Subdivision;
 import lagrange.mode.Area;
 import lagrange.mode.Grab;
@@ -68,6 +69,11 @@ public final class SubdivisionCurve implements Mode {
             state.points().forEach(p -> points.add(new double[] {area.clampX(p.x()), area.clampY(p.y())}));
         });
         levels = state.levels();
+        curves.levelsChanged(levels);
+        settings.restore(Subdivision.Parametrization.valueOf(state.parametrization().toUpperCase(Locale.ROOT)),
+                state.jSpline().map(CurveState.JSpline::s).orElse(settings.s()),
+                state.jSpline().map(CurveState.JSpline::shown).orElse(settings.shows(Scheme.J_SPLINE)), state.global());
+        curves.pointsChanged(); // the settings changed: every curve is out of date
         notice = "";
         return "";
     }

@@ -72,6 +72,8 @@ public final class FunctionPlot implements Mode {
         if (refused.isEmpty()) {
             selected = state.selected();
             method = state.method();
+            pyramid.restore(state.pyramid().isPresent(), state.pyramid().map(PlotState.Pyramid::probe)
+                    .orElse(pyramid.probe()), state.pyramid().map(PlotState.Pyramid::level).orElse(pyramid.level()));
             notice = "";
             grab.end();
             stale = true;

@@ -38,6 +38,13 @@ public final class Pyramid {
         shown = !shown;
     }
 
+    /** As a file left it: shown or not, the probe at t* (kept on the columns) and the level chosen. */
+    void restore(boolean shown, double probe, int level) {
+        this.shown = shown;
+        this.probe.follow(probe);
+        chosenLevel = Math.max(FIRST_LEVEL, level);
+    }
+
     /** The probe's parameter t*, a pixel column. */
     public double probe() {
         return probe.t();

@@ -108,6 +108,6 @@ final class SubdivisionCurveView implements View {
                 .setJSONObject("jSpline", new JSONObject()
                         .setBoolean("shown", settings.shows(Scheme.J_SPLINE))
                         .setDouble("s", settings.s()))
-                .setJSONObject("global", new JSONObject().setBoolean("shown", settings.shows(Scheme.GLOBAL)));
+                .setBoolean("global", settings.shows(Scheme.GLOBAL));
     }
 }

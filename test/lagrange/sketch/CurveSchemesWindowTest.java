@@ -38,7 +38,7 @@ class CurveSchemesWindowTest {
             assertEquals("centripetal", data.getString("parametrization"));
             assertTrue(data.getJSONObject("jSpline").getBoolean("shown"));
             assertEquals(0.75, data.getJSONObject("jSpline").getDouble("s"));
-            assertTrue(data.getJSONObject("global").getBoolean("shown"));
+            assertTrue(data.getBoolean("global"));
             assertEquals(CLICKS.length, data.getJSONArray("points").size());
 
             // the same curves, from a model given the same points and keys

@@ -29,7 +29,7 @@ import net.jqwik.api.Provide;
  */
 class OpenRoundTripPropertiesTest {
 
-    /** kind 0 press, 1 drag, 2 release, 3 key, 4 time goes on by x / 100 s. */
+    /** kind 0 press, 1 drag, 2 release, 3 key, 4 time goes on by x / 100 s, 5 hover, 6 an arrow key. */
     record Event(int kind, double x, double y, char key) {
         void sendTo(Mode mode) {
             switch (kind) {
@@ -37,6 +37,8 @@ class OpenRoundTripPropertiesTest {
                 case 1 -> mode.drag(x, y);
                 case 2 -> mode.release();
                 case 3 -> mode.key(key, x, y);
+                case 5 -> mode.hover(x, y);
+                case 6 -> mode.arrow(Mode.Arrow.values()[Math.floorMod((int) x, Mode.Arrow.values().length)]);
                 default -> mode.advance(Math.abs(x) / 100);
             }
         }
@@ -44,12 +46,12 @@ class OpenRoundTripPropertiesTest {
 
     private static final Arbitrary<Character> KEYS = Arbitraries.of(
             '0', '1', '2', '3', '9', 'r', 'i', 'R', 'r', ',', '.', '.', ' ', '\b',
-            '+', '-', 'c', 'a', 'A', '[', ']', 'g');
+            '+', '-', 'c', 'a', 'A', '[', ']', 'g', 'v', 'u', 'j', 'G');
 
     @Provide
     Arbitrary<List<Event>> events() {
         Arbitrary<Double> coordinate = Arbitraries.integers().between(-50, 650).map(Integer::doubleValue);
-        return Combinators.combine(Arbitraries.of(0, 0, 1, 2, 3, 3, 3, 4), coordinate, coordinate, KEYS)
+        return Combinators.combine(Arbitraries.of(0, 0, 1, 2, 3, 3, 3, 4, 5, 6), coordinate, coordinate, KEYS)
                 .as(Event::new).list().ofMaxSize(40);
     }
 

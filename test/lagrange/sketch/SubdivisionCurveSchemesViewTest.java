@@ -203,14 +203,14 @@ class SubdivisionCurveSchemesViewTest {
         assertEquals("centripetal", json.getString("parametrization"));
         assertTrue(json.getJSONObject("jSpline").getBoolean("shown"));
         assertEquals(0.75, json.getJSONObject("jSpline").getDouble("s"));
-        assertFalse(json.getJSONObject("global").getBoolean("shown"));
+        assertFalse(json.getBoolean("global"));
         curve.key('u', 0, 0);
         curve.key('j', 0, 0);
         curve.key('g', 0, 0);
         json = new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot();
         assertEquals("uniform", json.getString("parametrization"));
         assertFalse(json.getJSONObject("jSpline").getBoolean("shown"));
-        assertTrue(json.getJSONObject("global").getBoolean("shown"));
+        assertTrue(json.getBoolean("global"));
         curve.key('u', 0, 0);
         assertEquals("chordal", new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot().getString("parametrization"));
     }
