@@ -2,7 +2,6 @@ package lagrange.animation;
 
 import java.util.List;
 import java.util.Optional;
-import java.util.function.Supplier;
 import lagrange.mode.Area;
 import lagrange.mode.Grab;
 import lagrange.mode.Mode;
@@ -12,13 +11,13 @@ import lagrange.mode.Mode;
  * and plays the pose blended between them by {@link KeyframeBlend}, globally or locally.
  *
  * <p>Input: a press on a keyframe's disk (as drawn: centre and radius) selects it and a drag
- * moves it; a press elsewhere adds a keyframe there and selects it. Keys edit the selected
- * keyframe (see {@link #help}) under the rules of {@link KeyframeTrack}; a refused edit changes
- * nothing and {@link #message} says why until the next press or key. Keyframes are numbered from
- * 0 in time order, as the lecture's P0, P1, ...
+ * moves it; a press on the {@link Timeline} (and a drag along it) pauses and sets the current
+ * time there; a press elsewhere adds a keyframe there and selects it. Keys edit the selected
+ * keyframe ({@link KeyframeEditor}, see {@link #help}); LEFT and RIGHT pause and step the time.
+ * A refused action changes nothing and {@link #message} says why until the next action.
+ * Keyframes are numbered from 0 in time order, as the lecture's P0, P1, ...
  *
- * <p>While paused, the current time follows the selected keyframe, so that the pose shows it;
- * while playing, {@link #advance} loops from the first keyframe's time to the last's
+ * <p>While playing, {@link #advance} loops from the first keyframe's time to the last's
  * ({@link Playback}). The blend and its path ({@link #PATH_SAMPLES} samples) are rebuilt once per
  * edit, not per frame.
  */
@@ -30,22 +29,30 @@ public final class AnimationModel implements Mode {
     public static final double RADIUS_STEP = 5;
     /** Radians that 'a' and 'A' turn: 15 degrees. */
     public static final double ANGLE_STEP = Math.PI / 12;
+    /** Seconds that LEFT and RIGHT step the time: one frame of a film at 30 frames per second. */
+    public static final double TIME_STEP = 1.0 / 30;
+    /** Centres closer than this pixels put one keyframe's number on another's: the mode says so. */
+    public static final double STACKED = 16;
 
     private final Animation animation;
     private final KeyframeTrack track;
+    private final Timeline timeline;
     private final Grab grab = new Grab();
-    private int selected = -1;
-    private String refusal = "";
+    private final KeyframeEditor editor;
+    /** The button went down on the timeline: drags set the time, they move no keyframe. */
+    private boolean scrubbing;
 
-    /** An empty animation whose keyframes stay in a whole window of the given size in pixels. */
+    /** An empty animation in a whole window of the given size in pixels, its timeline {@link Timeline#atBottom at the bottom}. */
     public AnimationModel(double width, double height) {
-        this(Area.window(width, height));
+        this(Area.window(width, height), Timeline.atBottom(width, height));
     }
 
-    /** An empty animation whose keyframes' centres stay inside {@code area}. */
-    public AnimationModel(Area area) {
+    /** An empty animation whose keyframes' centres stay inside {@code area}, with its timeline there. */
+    public AnimationModel(Area area, Timeline timeline) {
         animation = new Animation(area);
         track = animation.track();
+        this.timeline = java.util.Objects.requireNonNull(timeline, "timeline");
+        editor = new KeyframeEditor(animation, grab);
     }
 
     @Override
@@ -55,58 +62,62 @@ public final class AnimationModel implements Mode {
 
     @Override
     public String help() {
-        return "click: add a keyframe   drag one: move it   0-9: select   + / -: size   c: colour   a / A: turn\n"
-                + "[ / ]: earlier / later   g: global / local   SPACE: play / pause   BACKSPACE: delete   p: snap";
+        return "click: add   drag: move   timeline, \u2190 / \u2192: set the time   0-9: select   + / -: size   c: colour\n"
+                + "a / A: turn   [ / ]: earlier / later   g: global / local   SPACE: play   BACKSPACE: delete";
     }
 
     @Override
     public void press(double x, double y) {
-        refusal = "";
+        editor.clearMessage();
+        if (track.size() > 0 && timeline.contains(x, y)) {
+            scrubbing = true;
+            scrubTo(x);
+            return;
+        }
         int hit = track.hit(x, y);
         if (hit >= 0) {
             grab.take(hit, x, y, track.get(hit).x(), track.get(hit).y());
-            select(hit);
+            editor.select(hit);
             return;
         }
-        refusal = track.add(x, y);
-        if (refusal.isEmpty()) {
-            animation.rebuild();
-            select(track.size() - 1);
-        }
+        editor.add(x, y);
     }
 
     @Override
     public void drag(double x, double y) {
-        if (grab.isHeld()) {
+        if (scrubbing) {
+            scrubTo(x);
+        } else if (grab.isHeld()) {
             track.move(grab.index(), grab.x(x), grab.y(y));
-            changed();
+            editor.changed();
         }
     }
 
     @Override
     public void release() {
         grab.end();
+        scrubbing = false;
     }
 
     @Override
     public void key(char key, double mouseX, double mouseY) {
-        switch (key) {
-            case ' ' -> act(this::playOrPause);
-            case 'g' -> act(animation::toggleScheme);
-            case '+', '=' -> edit(() -> track.resize(selected, RADIUS_STEP));
-            case '-' -> edit(() -> track.resize(selected, -RADIUS_STEP));
-            case 'c' -> edit(() -> done(() -> track.recolour(selected)));
-            case 'a' -> edit(() -> done(() -> track.turn(selected, ANGLE_STEP)));
-            case 'A' -> edit(() -> done(() -> track.turn(selected, -ANGLE_STEP)));
-            case '[' -> edit(() -> track.retime(selected, -1));
-            case ']' -> edit(() -> track.retime(selected, 1));
-            case '\b', '\u007f' -> edit(this::deleteSelected);
-            default -> {
-                if (key >= '0' && key <= '9') {
-                    act(() -> selectByNumber(key - '0'));
-                }
-            }
+        editor.key(key);
+    }
+
+    /** LEFT and RIGHT pause and step the time by {@link #TIME_STEP}, within the keyframes' times. */
+    @Override
+    public void arrow(Arrow arrow) {
+        editor.clearMessage();
+        if (arrow != Arrow.LEFT && arrow != Arrow.RIGHT) {
+            return;
         }
+        if (track.size() == 0) {
+            editor.refuse("no time to step yet: click to add keyframes");
+            return;
+        }
+        animation.playback().pause();
+        double step = arrow == Arrow.RIGHT ? TIME_STEP : -TIME_STEP;
+        animation.playback().seek(Math.max(firstTime(), Math.min(lastTime(), time() + step)));
     }
 
     @Override
@@ -114,16 +125,15 @@ public final class AnimationModel implements Mode {
         animation.advance(seconds);
     }
 
-    /** A refused edit; else, with fewer than two keyframes, what to do next; else "". */
+    /** A refused action; else, with fewer than two keyframes, what to do next; else a stacked keyframe; else "". */
     @Override
     public String message() {
-        if (!refusal.isEmpty()) {
-            return refusal;
-        }
-        if (track.size() == 0) {
-            return "click to add keyframes";
-        }
-        return track.size() == 1 ? "one keyframe stands still: click to add another" : "";
+        return editor.message();
+    }
+
+    /** Where the timeline lies, which a press scrubs. */
+    public Timeline timeline() {
+        return timeline;
     }
 
     /** The keyframes in time order (unmodifiable, a snapshot). */
@@ -133,7 +143,12 @@ public final class AnimationModel implements Mode {
 
     /** The index of the selected keyframe, or -1 if none is. */
     public int selected() {
-        return selected;
+        return editor.selected();
+    }
+
+    /** The largest radius '+' gives a keyframe. */
+    public double maxRadius() {
+        return track.maxRadius();
     }
 
     /** GLOBAL or LOCAL ('g'). */
@@ -176,68 +191,9 @@ public final class AnimationModel implements Mode {
         return animation.path();
     }
 
-    /** A key that needs no selection. */
-    private void act(Runnable action) {
-        refusal = "";
-        action.run();
-    }
-
-    /** A key that changes the selected keyframe: refused without one, or by the track's rules. */
-    private void edit(Supplier<String> change) {
-        refusal = "";
-        if (selected < 0) {
-            refusal = track.size() == 0 ? "click to add a keyframe first" : "select a keyframe first: click its disk or type its number";
-            return;
-        }
-        refusal = change.get();
-        changed();
-    }
-
-    /** An edit that cannot be refused. */
-    private static String done(Runnable change) {
-        change.run();
-        return "";
-    }
-
-    private void playOrPause() {
-        if (track.size() == 0 && !isPlaying()) {
-            refusal = "nothing to play yet: click to add keyframes";
-            return;
-        }
-        animation.playback().toggle();
-    }
-
-    private String deleteSelected() {
-        track.remove(selected);
-        selected = -1;
-        grab.end(); // the held keyframe may be the one deleted
-        return "";
-    }
-
-    private void selectByNumber(int number) {
-        if (number >= track.size()) {
-            refusal = track.size() == 0 ? "no keyframes yet: click to add one"
-                    : "no keyframe " + number + ": they are numbered 0 to " + (track.size() - 1);
-            return;
-        }
-        grab.end(); // a drag goes on moving the keyframe it grabbed, or nothing
-        select(number);
-    }
-
-    private void select(int index) {
-        selected = index;
-        followSelection();
-    }
-
-    private void changed() {
-        animation.rebuild();
-        followSelection();
-    }
-
-    /** While paused the pose shows the selected keyframe; playing goes on undisturbed. */
-    private void followSelection() {
-        if (!isPlaying() && selected >= 0) {
-            animation.playback().seek(track.get(selected).time());
-        }
+    /** Paused, at the time under px on the timeline. */
+    private void scrubTo(double px) {
+        animation.playback().pause();
+        animation.playback().seek(timeline.timeAt(px, firstTime(), lastTime()));
     }
 }

@@ -6,7 +6,7 @@ import lagrange.mode.Area;
 
 /**
  * The user's keyframes and the rules they keep: at most {@link #MAX_KEYFRAMES}, every one
- * {@link Keyframe#userMade user-made} (radius at least {@link #MIN_RADIUS}, channels in 0..255),
+ * {@link Keyframe#userMade user-made} (radius from {@link #MIN_RADIUS} to {@link #maxRadius}, channels in 0..255),
  * centred inside the window, and times at or after 0, strictly increasing, on a grid of
  * 1 / {@link #STEPS_PER_SECOND} seconds (times k / 10 are the same double for the same k, so
  * round-off never brings two together). A small mutable model owned by {@link AnimationModel}.
@@ -24,6 +24,11 @@ public final class KeyframeTrack {
     public static final int STEPS_PER_SECOND = 10;
     /** The smallest radius, so that a disk can still be grabbed. */
     public static final double MIN_RADIUS = 5;
+    /**
+     * The largest radius is the area's shorter side over this: a disk then covers at most about a
+     * tenth of the area, so that there is always room to click beside it.
+     */
+    public static final double SIDE_PER_MAX_RADIUS = 4;
 
     private final Area area;
     private final List<Keyframe> keyframes = new ArrayList<>();
@@ -48,14 +53,17 @@ public final class KeyframeTrack {
         return keyframes.get(i);
     }
 
-    /** The keyframe whose disk holds (x, y) with the nearest centre, or -1. */
+    /**
+     * The keyframe whose disk holds (x, y) with the nearest centre, or -1; of stacked keyframes
+     * (centres equally near) the one drawn on top, the last.
+     */
     public int hit(double x, double y) {
         int hit = -1;
         double nearest = Double.POSITIVE_INFINITY;
         for (int i = 0; i < keyframes.size(); i++) {
             Keyframe keyframe = keyframes.get(i);
             double distance = Math.hypot(x - keyframe.x(), y - keyframe.y());
-            if (keyframe.contains(x, y) && distance < nearest) {
+            if (keyframe.contains(x, y) && distance <= nearest) {
                 hit = i;
                 nearest = distance;
             }
@@ -81,11 +89,21 @@ public final class KeyframeTrack {
         keyframes.set(i, keyframes.get(i).withPosition(area.clampX(x), area.clampY(y)));
     }
 
-    /** Grows keyframe i's radius by {@code step} pixels (shrinks if negative), refused below {@link #MIN_RADIUS}. */
+    /** The largest radius: the area's shorter side over {@link #SIDE_PER_MAX_RADIUS}, and at least {@link #MIN_RADIUS}. */
+    public double maxRadius() {
+        double shorter = Math.min(area.right() - area.left(), area.bottom() - area.top());
+        return Math.max(MIN_RADIUS, shorter / SIDE_PER_MAX_RADIUS);
+    }
+
+    /** Grows keyframe i's radius by {@code step} pixels (shrinks if negative), refused outside {@link #MIN_RADIUS}..{@link #maxRadius}. */
     public String resize(int i, double step) {
         double radius = keyframes.get(i).radius() + step;
         if (!(radius >= MIN_RADIUS)) {
-            return "keyframe " + i + " is as small as it gets (radius at least " + MIN_RADIUS + ")";
+            return "keyframe " + i + " is as small as it gets (radius at least " + Math.round(MIN_RADIUS) + " pixels)";
+        }
+        if (radius > maxRadius()) {
+            return "keyframe " + i + " is as large as it gets (radius at most " + Math.round(Math.floor(maxRadius()))
+                    + " pixels, so that there is room beside it)";
         }
         keyframes.set(i, keyframes.get(i).withRadius(radius));
         return "";
@@ -120,6 +138,24 @@ public final class KeyframeTrack {
         }
         keyframes.set(i, keyframes.get(i).withTime(moved));
         return "";
+    }
+
+    /**
+     * The keyframe whose centre lies within {@code distance} of keyframe i's, the nearest, or -1:
+     * the one a keyframe was dragged onto.
+     */
+    public int under(int i, double distance) {
+        int under = -1;
+        double nearest = distance;
+        for (int j = 0; j < keyframes.size(); j++) {
+            double apart = Math.hypot(keyframes.get(j).x() - keyframes.get(i).x(),
+                    keyframes.get(j).y() - keyframes.get(i).y());
+            if (j != i && apart <= nearest) {
+                under = j;
+                nearest = apart;
+            }
+        }
+        return under;
     }
 
     /** Deletes keyframe i; the others keep their times. */

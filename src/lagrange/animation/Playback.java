@@ -27,6 +27,11 @@ public final class Playback {
         playing = !playing;
     }
 
+    /** Stops the clock; it stays paused if it was. */
+    public void pause() {
+        playing = false;
+    }
+
     /**
      * Sets the current time.
      *

@@ -1,74 +1,73 @@
 package lagrange.sketch;
 
 import java.io.File;
-import lagrange.Neville;
+import java.util.Arrays;
+import java.util.List;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
 import processing.core.PApplet;
 import processing.core.PConstants;
 import processing.core.PGraphics;
-import processing.core.PImage;
-import processing.data.JSONObject;
 
 /**
- * What every mode shows around its drawing: the title, the author's name and picture (read from
- * data/, so a user makes the sketch theirs without touching code), which mode is on, a message
- * line, and the help line.
+ * What every mode shows around its drawing: at the top the title, the author's name and picture,
+ * which mode is on with the keys every mode shares, and the mode's status; at the bottom the
+ * messages and the mode's help. Every line is fitted to its room ({@link TextFit}): beside the
+ * picture a line ends where the picture begins, below it a line may use the whole width.
  */
 final class Header {
 
-    static final String AUTHOR_FILE = "author.json";
-    static final String PICTURE_FILE = "pic.jpg";
+    static final String AUTHOR_FILE = Author.AUTHOR_FILE;
+    static final String PICTURE_FILE = Author.PICTURE_FILE;
     static final int PICTURE_WIDTH = 61;
     static final int PICTURE_HEIGHT = 76;
-    private static final int STATUS_BASELINE = 76;
-    private static final int TOP_BAND = 84;
-    private static final int BOTTOM_BAND = 46;
-    private static final int MARGIN = 10;
-    private static final int MESSAGE_LINE = 16;
+    static final int PICTURE_TOP = 6;
+    /** The keys that do the same in every mode, on a line of their own. */
+    static final String COMMON_KEYS = "p: snap   TAB: next mode   ESC: quit";
     static final int MESSAGE_COLOUR = 0xFFB00020;
+    static final int MARGIN = 10;
+    /** Baselines of the top lines: title, name, mode, and the status's three lines. */
+    private static final int[] TOP_BASELINES = {21, 38, 55, 72, 89, 106};
+    /** A status of one line beside the picture, and its notes (what is surprising now) below. */
+    private static final int STATUS_LINES = 3;
+    /** Below the last line's descenders. */
+    static final int TOP_BAND = 112;
+    static final int BOTTOM_BAND = 46;
+    private static final int LINE = 16;
+    /** The messages' band keeps this much light space above the help band. */
+    private static final int MESSAGE_GAP = 4;
+    static final int MAX_MESSAGE_LINES = 3;
+    /** The help's lines: a mode's help has at most two. */
+    private static final int HELP_LINES = 2;
+    /** Nearly opaque, so that a curve or path behind the text never crosses a word. */
+    private static final int BAND_ALPHA = 235;
 
-    final String title;
-    final String name;
-    private final PImage picture;
-    /** Why there is no picture, shown in its place; "" when there is one. */
-    final String pictureProblem;
+    /** The title, name and picture shown, and what went wrong reading them. */
+    final Author author;
     private final Fonts fonts;
 
     /** Reads author.json and pic.jpg from {@code data}, with the applet's loaders; each may be missing. */
     Header(File data, PApplet applet, Fonts fonts) {
         this.fonts = fonts;
-        JSONObject author = readAuthor(new File(data, AUTHOR_FILE), applet);
-        title = author.getString("title", "Lagrange interpolation with Neville's algorithm");
-        name = author.getString("name", "put your name in data/" + AUTHOR_FILE);
-        File pictureFile = new File(data, PICTURE_FILE);
-        PImage image = pictureFile.isFile() ? applet.loadImage(pictureFile.getAbsolutePath()) : null;
-        picture = image != null && image.width > 0 ? image : null;
-        pictureProblem = picture != null ? ""
-                : pictureFile.isFile() ? "data/\npic.jpg\nis not an\nimage" : "no picture:\nput one\nin data/\npic.jpg";
+        author = new Author(data, applet, PICTURE_WIDTH, PICTURE_HEIGHT);
     }
 
-    private static JSONObject readAuthor(File file, PApplet applet) {
-        if (file.isFile()) {
-            try {
-                JSONObject json = applet.loadJSONObject(file);
-                if (json != null) {
-                    return json;
-                }
-            } catch (RuntimeException unreadable) {
-                // fall back to the defaults below, which tell the user where the file goes
-            }
-        }
-        return new JSONObject();
+    String title() {
+        return author.title;
     }
 
     /**
-     * The part of a window of this size that the header's bands and the message line leave free,
-     * less {@code margin} on every side: where points stay whole and visible.
+     * The part of a window of this size that the header's bands and one message line leave
+     * free, less {@code margin} on every side: where points stay whole and visible.
      */
     static Area freeArea(int width, int height, double margin) {
         return new Area(margin, TOP_BAND + margin, width - margin,
-                height - BOTTOM_BAND - MESSAGE_LINE - 4 - margin);
+                height - BOTTOM_BAND - LINE - MESSAGE_GAP - margin);
+    }
+
+    /** The left edge of the picture's box in a window {@code width} wide. */
+    static int pictureLeft(int width) {
+        return width - MARGIN - PICTURE_WIDTH;
     }
 
     /**
@@ -79,63 +78,90 @@ final class Header {
     void draw(PGraphics g, int index, int modes, View view, String notice) {
         Mode mode = view.mode();
         g.noStroke();
-        g.fill(255, 210);
+        g.fill(255, BAND_ALPHA);
         g.rect(0, 0, g.width, TOP_BAND);
         g.rect(0, g.height - BOTTOM_BAND, g.width, BOTTOM_BAND);
-
-        g.fill(0);
         g.textAlign(PConstants.LEFT, PConstants.BASELINE);
         g.textFont(fonts.heading);
-        g.text(title, MARGIN, 22);
+        g.fill(0);
+        g.text(TextFit.shorten(g, author.title, lineWidth(g, 0)), MARGIN, TOP_BASELINES[0]);
         g.textFont(fonts.text);
-        g.text(name, MARGIN, 40);
-        g.text("mode " + (index + 1) + " of " + modes + ": " + mode.name() + "   (TAB: next mode)", MARGIN, 58);
+        boolean broken = !author.authorProblem.isEmpty();
+        g.fill(broken ? MESSAGE_COLOUR : 0xFF000000);
+        g.text(TextFit.shorten(g, broken ? author.authorProblem : author.name, lineWidth(g, 1)), MARGIN,
+                TOP_BASELINES[1]);
+        g.fill(0);
+        String modeLine = "mode " + (index + 1) + " of " + modes + ": " + mode.name() + "      " + COMMON_KEYS;
+        g.text(TextFit.shorten(g, modeLine, lineWidth(g, 2)), MARGIN, TOP_BASELINES[2]);
         g.fill(view.statusColour());
-        g.text(view.status(), MARGIN, STATUS_BASELINE);
+        int first = TOP_BASELINES.length - STATUS_LINES;
+        List<String> status = TextFit.wrap(g, view.status(), STATUS_LINES, lineWidth(g, first), lineWidth(g, first + 1),
+                lineWidth(g, first + 2));
+        for (int i = 0; i < status.size(); i++) {
+            g.text(status.get(i), MARGIN, TOP_BASELINES[first + i]);
+        }
         drawPicture(g);
         drawMessages(g, String.join("\n", nonEmpty(mode.message(), notice)));
         g.fill(0);
+        g.textFont(fonts.text);
         g.textAlign(PConstants.LEFT, PConstants.BASELINE);
-        g.text(mode.help(), MARGIN, g.height - BOTTOM_BAND + 4, g.width - 2 * MARGIN, BOTTOM_BAND - 4);
+        String[] help = mode.help().split("\n");
+        for (int i = 0; i < Math.min(help.length, HELP_LINES); i++) {
+            g.text(TextFit.shorten(g, help[i], g.width - 2 * MARGIN), MARGIN, g.height - BOTTOM_BAND + LINE + i * LINE);
+        }
+    }
+
+    /** The room of top line {@code line}: up to the picture while beside it, else the whole width. */
+    private static float lineWidth(PGraphics g, int line) {
+        boolean besidePicture = TOP_BASELINES[line] - g.textAscent() <= PICTURE_TOP + PICTURE_HEIGHT;
+        return (besidePicture ? pictureLeft(g.width) - MARGIN : g.width - MARGIN) - MARGIN;
     }
 
     /** The author's picture at the top right, or a box that says why there is none. */
     private void drawPicture(PGraphics g) {
-        int left = g.width - MARGIN - PICTURE_WIDTH;
-        if (picture != null) {
-            g.image(picture, left, 6, PICTURE_WIDTH, PICTURE_HEIGHT);
+        int left = pictureLeft(g.width);
+        if (author.picture != null) {
+            g.image(author.picture, left, PICTURE_TOP, PICTURE_WIDTH, PICTURE_HEIGHT);
             return;
         }
         g.stroke(120);
+        g.strokeWeight(1);
         g.fill(240);
-        g.rect(left, 6, PICTURE_WIDTH, PICTURE_HEIGHT);
+        g.rect(left, PICTURE_TOP, PICTURE_WIDTH, PICTURE_HEIGHT);
         g.fill(MESSAGE_COLOUR);
+        g.textFont(fonts.small);
         g.textAlign(PConstants.CENTER, PConstants.CENTER);
-        g.text(pictureProblem, left + PICTURE_WIDTH / 2f, 6 + PICTURE_HEIGHT / 2f);
+        String[] lines = author.pictureProblem.split("\n");
+        float top = PICTURE_TOP + PICTURE_HEIGHT / 2f - (lines.length - 1) * fonts.small.getSize() / 2f;
+        for (int i = 0; i < lines.length; i++) {
+            g.text(TextFit.shorten(g, lines[i], PICTURE_WIDTH - 4), left + PICTURE_WIDTH / 2f,
+                    top + i * fonts.small.getSize());
+        }
+        g.textFont(fonts.text);
     }
 
     /**
-     * The messages, one a line, on a band of their own above the help, so that a curve behind
-     * them never hides a word; a message too long for one line gets two.
+     * The messages, wrapped to the width, on a band of their own that ends {@link #MESSAGE_GAP}
+     * above the help band, so that no curve behind them hides a word and no line touches the help.
      */
     private static void drawMessages(PGraphics g, String messages) {
         if (messages.isEmpty()) {
             return;
         }
-        int lines = 0;
-        for (String line : messages.split("\n")) {
-            lines += g.textWidth(line) > g.width - 2 * MARGIN ? 2 : 1;
-        }
-        int top = g.height - BOTTOM_BAND - MESSAGE_LINE * lines - 4;
+        List<String> lines = TextFit.wrap(g, messages, MAX_MESSAGE_LINES, g.width - 2 * MARGIN);
+        int bottom = g.height - BOTTOM_BAND;
+        int top = bottom - LINE * lines.size() - MESSAGE_GAP;
         g.noStroke();
-        g.fill(255, 210);
-        g.rect(0, top, g.width, g.height - BOTTOM_BAND - top);
+        g.fill(255, BAND_ALPHA);
+        g.rect(0, top, g.width, bottom - top);
         g.fill(MESSAGE_COLOUR);
         g.textAlign(PConstants.LEFT, PConstants.BASELINE);
-        g.text(messages, MARGIN, top + 2, g.width - 2 * MARGIN, MESSAGE_LINE * lines + 4);
+        for (int i = 0; i < lines.size(); i++) {
+            g.text(lines.get(i), MARGIN, top + LINE * (i + 1) - MESSAGE_GAP);
+        }
     }
 
     private static String[] nonEmpty(String... texts) {
-        return java.util.Arrays.stream(texts).filter(s -> s != null && !s.isEmpty()).toArray(String[]::new);
+        return Arrays.stream(texts).filter(s -> s != null && !s.isEmpty()).toArray(String[]::new);
     }
 }

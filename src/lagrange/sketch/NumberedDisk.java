@@ -5,12 +5,14 @@ import processing.core.PGraphics;
 
 /**
  * A point the user placed, as both point modes show it: a white disk of diameter 20, numbered;
- * and the ring that marks the selected point in every mode.
+ * the ring that marks the selected point in every mode; and a number readable on any fill.
  */
 final class NumberedDisk {
 
     static final float DIAMETER = 20;
     static final int SELECTED_COLOUR = 0xFF1060FF;
+    /** Pixels the white halo around a label reaches past its letters. */
+    private static final int HALO = 1;
 
     private NumberedDisk() {
     }
@@ -21,6 +23,24 @@ final class NumberedDisk {
         g.stroke(SELECTED_COLOUR);
         g.strokeWeight(3);
         g.ellipse((float) x, (float) y, (float) diameter + 10, (float) diameter + 10);
+    }
+
+    /**
+     * A number centred at (x, y), black on a white halo, readable on any fill beneath; the font
+     * must be set.
+     */
+    static void label(PGraphics g, String text, double x, double y) {
+        float cx = (float) x;
+        float cy = (float) y - 1;
+        g.textAlign(PConstants.CENTER, PConstants.CENTER);
+        g.fill(255);
+        for (int dx = -HALO; dx <= HALO; dx++) {
+            for (int dy = -HALO; dy <= HALO; dy++) {
+                g.text(text, cx + dx, cy + dy);
+            }
+        }
+        g.fill(0);
+        g.text(text, cx, cy);
     }
 
     /** Draws it; the font must be set. */

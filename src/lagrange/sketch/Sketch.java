@@ -1,16 +1,17 @@
 package lagrange.sketch;
 
 import java.util.List;
-import lagrange.animation.AnimationModel;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
+import lagrange.mode.Notice;
 import lagrange.plot.FunctionPlot;
 import processing.core.PApplet;
 
 /**
  * The window: it hands each event to the current mode's model as plain numbers, and each frame
- * asks the mode's view to draw. TAB goes to the next mode; 'p' snaps a picture in every mode.
+ * asks the mode's view to draw. TAB goes to the next mode; 'p' (or 'P') snaps a picture in every
+ * mode, of a frame drawn without the sketch's notice, so that no picture shows an earlier snap's.
  */
 public class Sketch extends PApplet {
 
@@ -20,7 +21,9 @@ public class Sketch extends PApplet {
     private int current;
     private Header header;
     private Snapshots snapshots;
-    private String notice = "";
+    private Notice notice = Notice.NONE;
+    /** 'p' was typed: the next frame is drawn without the notice and saved. */
+    private boolean snapRequested;
     private int lastMillis;
 
     public static void main(String[] args) {
@@ -37,13 +40,13 @@ public class Sketch extends PApplet {
     public void setup() {
         Fonts fonts = new Fonts();
         header = new Header(sketchFile("data"), this, fonts);
-        surface.setTitle(header.title);
+        surface.setTitle(header.title());
         snapshots = new Snapshots(sketchFile("pictures"));
         Area points = Header.freeArea(width, height, NumberedDisk.DIAMETER / 2);
         views = List.of(
                 new FunctionPlotView(new FunctionPlot(width, points), fonts),
                 new SubdivisionCurveView(new SubdivisionCurve(points), fonts),
-                new AnimationView(new AnimationModel(AnimationView.keyframeArea(width, height)), fonts, width, height));
+                new AnimationView(AnimationView.model(width, height), fonts, width, height));
     }
 
     private Mode mode() {
@@ -57,13 +60,18 @@ public class Sketch extends PApplet {
         mode().advance((now - lastMillis) / 1000.0);
         lastMillis = now;
         background(255);
-        views.get(current).draw(g);
-        header.draw(g, current, views.size(), views.get(current), notice);
+        View view = views.get(current);
+        view.draw(g);
+        header.draw(g, current, views.size(), view, snapRequested ? "" : notice.textAt(now));
+        if (snapRequested) {
+            snapRequested = false;
+            notice = new Notice(snapshots.snap(g, view.snapshot()), now);
+        }
     }
 
     @Override
     public void mousePressed() {
-        notice = "";
+        notice = Notice.NONE;
         mode().press(mouseX, mouseY);
     }
 
@@ -84,12 +92,12 @@ public class Sketch extends PApplet {
 
     @Override
     public void keyPressed() {
-        notice = "";
+        notice = Notice.NONE;
         if (key == TAB) {
             mode().release(); // a drag goes on in no mode but the one it began in
             current = (current + 1) % views.size();
-        } else if (key == 'p') {
-            notice = snapshots.snap(g, views.get(current).snapshot());
+        } else if (key == 'p' || key == 'P') {
+            snapRequested = true;
         } else if (key != CODED) {
             mode().key(key, mouseX, mouseY);
         } else if (arrow(keyCode) != null) {

@@ -67,11 +67,11 @@ class AnimationViewTest {
         PGraphics g = Offscreen.render(new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE));
         int y = g.height - AnimationView.TIMELINE_FROM_BOTTOM;
         for (Keyframe k : animation.keyframes()) {
-            int x = Math.round(AnimationView.timelineX(g.width, k.time(), 0, 3));
+            int x = (int) Math.round(animation.timeline().x(k.time(), 0, 3));
             assertTrue(Offscreen.near(g, x, y + 4, 1, 0xFF000000) || Offscreen.near(g, x, y + 4, 1,
                     AnimationView.SELECTED_COLOUR), "tick at " + k.time() + " s");
         }
-        int now = Math.round(AnimationView.timelineX(g.width, 1.5, 0, 3));
+        int now = (int) Math.round(animation.timeline().x(1.5, 0, 3));
         assertTrue(Offscreen.near(g, now, y + 8, 1, AnimationView.NOW_COLOUR), "the current time");
     }
 

@@ -49,7 +49,7 @@ class AnimationWindowTest {
                 channels[0][i] = k.getDouble("red");
                 channels[1][i] = k.getDouble("green");
                 channels[2][i] = k.getDouble("blue");
-                angles[i] = k.getDouble("angle");
+                angles[i] = Math.toRadians(k.getDouble("angleDegrees"));
                 assertEquals(i, times[i], 1e-12, "keyframes one second apart");
                 assertEquals(CLICKS[i][0], xs[i]);
                 assertEquals(CLICKS[i][1], ys[i]);
@@ -63,7 +63,7 @@ class AnimationWindowTest {
             for (double[] channel : channels) {
                 colour = colour << 8 | (int) Math.round(Math.max(0, Math.min(255, Neville.iterative(times, channel, t))));
             }
-            int now = Math.round(AnimationView.timelineX(image.getWidth(), t, 0, 3));
+            int now = (int) Math.round(lagrange.animation.Timeline.atBottom(image.getWidth(), image.getHeight()).x(t, 0, 3));
             assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), now,
                     image.getHeight() - AnimationView.TIMELINE_FROM_BOTTOM + 8, 2, AnimationView.NOW_COLOUR,
                     Pixels.TOLERANCE), "the current time on the timeline");

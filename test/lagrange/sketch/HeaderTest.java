@@ -36,9 +36,9 @@ class HeaderTest {
         Files.writeString(data.resolve(Header.AUTHOR_FILE), "{\"title\": \"My project\", \"name\": \"Ada Lovelace\"}");
         Files.copy(Path.of("data", Header.PICTURE_FILE), data.resolve(Header.PICTURE_FILE));
         Header header = header();
-        assertEquals("My project", header.title);
-        assertEquals("Ada Lovelace", header.name);
-        assertEquals("", header.pictureProblem);
+        assertEquals("My project", header.author.title);
+        assertEquals("Ada Lovelace", header.author.name);
+        assertEquals("", header.author.pictureProblem);
         PGraphics g = draw(header);
         // the shipped picture's pale blue-grey background, at the top right
         int left = g.width - 10 - Header.PICTURE_WIDTH;
@@ -48,8 +48,8 @@ class HeaderTest {
     @Test
     void withoutAnyFileTheSketchSaysWhereTheyGo() {
         Header header = header();
-        assertTrue(header.name.contains("data/author.json"), header.name);
-        assertTrue(header.pictureProblem.contains("in data/\npic.jpg"), header.pictureProblem);
+        assertTrue(header.author.name.contains("data/author.json"), header.author.name);
+        assertTrue(header.author.pictureProblem.contains("in data/\npic.jpg"), header.author.pictureProblem);
         draw(header);
     }
 
@@ -58,8 +58,8 @@ class HeaderTest {
         Files.writeString(data.resolve(Header.PICTURE_FILE), "this is no JPEG");
         Files.writeString(data.resolve(Header.AUTHOR_FILE), "{ not json");
         Header header = header();
-        assertTrue(header.pictureProblem.contains("is not an\nimage"), header.pictureProblem);
-        assertTrue(header.name.contains("data/author.json"));
+        assertTrue(header.author.pictureProblem.contains("is not an\nimage"), header.author.pictureProblem);
+        assertTrue(header.author.name.contains("data/author.json"));
         PGraphics g = draw(header);
         // the grey box that stands for the picture
         int left = g.width - 10 - Header.PICTURE_WIDTH;

@@ -56,9 +56,9 @@ class StatusTest {
         animation.key('g', 0, 0);
         animation.key('2', 0, 0);
         assertTrue(view.status().contains("local: the polynomial through the 4 keyframes around t"), view.status());
-        assertTrue(view.status().contains("t = 2.00 s   paused"), view.status());
+        assertTrue(view.status().contains("t = 2.00 s   paused   selected: 2"), view.status());
         animation.key(' ', 0, 0);
-        assertTrue(view.status().endsWith("playing"), view.status());
+        assertTrue(view.status().endsWith("playing   selected: 2"), view.status());
     }
 
     @Test
@@ -75,7 +75,7 @@ class StatusTest {
         animation.key(' ', 0, 0);
         double y = animation.blend().poseAt(8.5).orElseThrow().y();
         assertTrue(y < 0 || y >= Sketch.SIZE, "the case must leave the window: y = " + y);
-        assertTrue(view.status().endsWith("(the disk is off the window)"), view.status());
+        assertTrue(view.status().contains("\noff the window, "), view.status());
         animation.key('g', 0, 0);
         assertTrue(!view.status().contains("off the window"), view.status());
     }

@@ -1,0 +1,82 @@
+package lagrange.animation;
+
+import static lagrange.animation.AnimationFixtures.threeKeyframes;
+import static lagrange.animation.AnimationFixtures.times;
+import static lagrange.animation.AnimationFixtures.type;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+/** The keys that edit the selected keyframe, and their refusals. */
+class AnimationKeysTest {
+
+    @Test
+    void keysEditTheSelectedKeyframe() {
+        AnimationModel model = threeKeyframes();
+        type(model, "1");
+        assertEquals(1, model.selected());
+        assertEquals(1, model.time());
+        Keyframe before = model.keyframes().get(1);
+        type(model, "++");
+        assertEquals(before.radius() + 2 * AnimationModel.RADIUS_STEP, model.keyframes().get(1).radius());
+        type(model, "-");
+        assertEquals(before.radius() + AnimationModel.RADIUS_STEP, model.keyframes().get(1).radius());
+        type(model, "aaA");
+        assertEquals(before.angle() + AnimationModel.ANGLE_STEP, model.keyframes().get(1).angle(), 1e-15);
+        type(model, "c");
+        assertEquals(KeyframeStyle.recoloured(before).red(), model.keyframes().get(1).red());
+        type(model, "]]");
+        assertEquals(12 / 10.0, model.keyframes().get(1).time());
+        assertEquals(12 / 10.0, model.time(), 0, "the time follows the retimed keyframe");
+        assertEquals(model.keyframes().get(1), model.pose().orElseThrow());
+        assertEquals(before.x(), model.keyframes().get(1).x(), "position untouched");
+    }
+
+    @Test
+    void editsThatWouldBringTwoTimesTogetherAreRefusedWithAMessage() {
+        AnimationModel model = threeKeyframes();
+        type(model, "1" + "]".repeat(9));
+        assertEquals(List.of(0.0, 1.9, 2.0), times(model));
+        type(model, "]");
+        assertEquals(List.of(0.0, 1.9, 2.0), times(model), "equal times refused");
+        assertTrue(model.message().contains("keyframe 2 is there"), model.message());
+        type(model, "]]]]");
+        assertEquals(List.of(0.0, 1.9, 2.0), times(model), "no swap past keyframe 2 either");
+        type(model, "z");
+        assertEquals("", model.message(), "any next key clears the message, also one the mode ignores");
+        type(model, "]");
+        type(model, "[");
+        assertEquals("", model.message(), "the next action clears the message");
+        assertEquals(List.of(0.0, 1.8, 2.0), times(model));
+        type(model, "0[");
+        assertTrue(model.message().contains("starts there"), model.message());
+        assertEquals(0, model.keyframes().get(0).time());
+    }
+
+    @Test
+    void keysThatNeedASelectionSaySo() {
+        AnimationModel model = threeKeyframes();
+        type(model, "1\b");
+        assertEquals(-1, model.selected());
+        type(model, "+");
+        assertTrue(model.message().startsWith("select a keyframe first"), model.message());
+        type(model, "7");
+        assertTrue(model.message().contains("numbered 0 to 1"), model.message());
+        assertEquals(-1, model.selected());
+    }
+
+    @Test
+    void backspaceDeletesTheSelectedKeyframeDownToNone() {
+        AnimationModel model = threeKeyframes();
+        type(model, "1\b");
+        assertEquals(List.of(0.0, 2.0), times(model));
+        assertEquals(-1, model.selected());
+        type(model, "0\u007f0\b");
+        assertTrue(model.keyframes().isEmpty());
+        assertTrue(model.pose().isEmpty());
+        assertEquals(0, model.path().size());
+        assertEquals("click to add keyframes", model.message());
+    }
+}
