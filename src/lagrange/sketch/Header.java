@@ -91,8 +91,7 @@ final class Header {
         g.text(TextFit.shorten(g, broken ? author.authorProblem : author.name, lineWidth(g, 1)), MARGIN,
                 TOP_BASELINES[1]);
         g.fill(0);
-        String modeLine = "mode " + (index + 1) + " of " + modes + ": " + mode.name() + "      " + COMMON_KEYS;
-        g.text(TextFit.shorten(g, modeLine, lineWidth(g, 2)), MARGIN, TOP_BASELINES[2]);
+        g.text(TextFit.shorten(g, modeLine(index, modes, mode.name()), lineWidth(g, 2)), MARGIN, TOP_BASELINES[2]);
         g.fill(view.statusColour());
         int first = TOP_BASELINES.length - STATUS_LINES;
         List<String> status = TextFit.wrap(g, view.status(), STATUS_LINES, lineWidth(g, first), lineWidth(g, first + 1),
@@ -109,6 +108,11 @@ final class Header {
         for (int i = 0; i < Math.min(help.length, HELP_LINES); i++) {
             g.text(TextFit.shorten(g, help[i], g.width - 2 * MARGIN), MARGIN, g.height - BOTTOM_BAND + LINE + i * LINE);
         }
+    }
+
+    /** Which mode is on, and the keys every mode shares. */
+    static String modeLine(int index, int modes, String name) {
+        return "mode " + (index + 1) + " of " + modes + ": " + name + "      " + COMMON_KEYS;
     }
 
     /** The room of top line {@code line}: up to the picture while beside it, else the whole width. */

@@ -79,4 +79,55 @@ class AnimationKeysTest {
         assertEquals(0, model.path().size());
         assertEquals("click to add keyframes", model.message());
     }
+
+    @Test
+    void upperCaseKeysWithoutAMeaningOfTheirOwnActAsLowerCase() {
+        AnimationModel model = threeKeyframes();
+        type(model, "G");
+        assertEquals(KeyframeBlend.Scheme.LOCAL, model.scheme());
+        Keyframe before = model.keyframes().get(2);
+        type(model, "C");
+        assertEquals(KeyframeStyle.recoloured(before).red(), model.keyframes().get(2).red());
+        type(model, "A");
+        assertEquals(before.angle() - AnimationModel.ANGLE_STEP, model.keyframes().get(2).angle(), 1e-15,
+                "'A' keeps its own meaning: the other way");
+    }
+
+    @Test
+    void plusStopsAtTheLargestRadiusWithAMessage() {
+        AnimationModel model = threeKeyframes();
+        for (int i = 0; i < 100; i++) {
+            type(model, "+");
+        }
+        double largest = model.keyframes().get(2).radius();
+        assertTrue(largest <= model.maxRadius() && largest > model.maxRadius() - AnimationModel.RADIUS_STEP,
+                largest + " of " + model.maxRadius());
+        assertTrue(model.message().startsWith("keyframe 2 is as large as it gets"), model.message());
+        type(model, "-");
+        assertEquals(largest - AnimationModel.RADIUS_STEP, model.keyframes().get(2).radius());
+        assertEquals("", model.message());
+        for (int i = 0; i < 100; i++) {
+            type(model, "-");
+        }
+        assertEquals(KeyframeTrack.MIN_RADIUS, model.keyframes().get(2).radius());
+        assertTrue(model.message().startsWith("keyframe 2 is as small as it gets"), model.message());
+    }
+
+    @Test
+    void aKeyframeDraggedOntoAnotherIsSaidUntilItMovesOff() {
+        AnimationModel model = threeKeyframes();
+        model.press(500, 150);
+        model.drag(300 + AnimationModel.STACKED, 400);
+        assertEquals("keyframe 2 is on keyframe 1: drag it off, or type a digit to select either", model.message());
+        model.drag(301 + AnimationModel.STACKED, 400);
+        assertEquals("", model.message(), "just off: the numbers no longer meet");
+        model.drag(300, 400);
+        model.release();
+        model.press(300, 400);
+        assertEquals(2, model.selected(), "of two stacked, the press takes the one drawn on top");
+        type(model, "1");
+        assertTrue(model.message().startsWith("keyframe 1 is on keyframe 2"), model.message());
+        type(model, "0");
+        assertEquals("", model.message(), "keyframe 0 stands alone");
+    }
 }

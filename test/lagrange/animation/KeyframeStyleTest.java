@@ -29,6 +29,7 @@ class KeyframeStyleTest {
 
     @Test
     void recolouringCyclesThroughThePalette() {
+        assertEquals(5, KeyframeStyle.paletteSize(), "red, orange, teal, blue, purple");
         Keyframe keyframe = KeyframeStyle.newKeyframe(0, 0, 10, 20);
         Set<List<Double>> seen = new HashSet<>();
         for (int i = 0; i < KeyframeStyle.paletteSize(); i++) {

@@ -85,4 +85,35 @@ class PlaybackTest {
         playback.keepWithin(3, 4);
         assertEquals(3, playback.time());
     }
+
+    @Test
+    void aLoopThatDoesNotStartAtZeroLoopsWithinItsBounds() {
+        Playback playback = playingFrom(0.5);
+        playback.advance(0.25, 1, 4);
+        assertEquals(1.25, playback.time(), 1e-15, "a time before the loop starts from the loop's start");
+        playback.advance(3, 1, 4);
+        assertEquals(1.25, playback.time(), 1e-12, "3 s round a 3 s loop");
+        playback.advance(2.75, 1, 4);
+        assertEquals(1, playback.time(), 1e-12, "at the loop's end it starts over");
+    }
+
+    @Test
+    void notFiniteBoundsAreRefused() {
+        Playback playback = playingFrom(2);
+        assertThrows(IllegalArgumentException.class, () -> playback.advance(0.1, Double.NaN, 4));
+        assertThrows(IllegalArgumentException.class, () -> playback.advance(0.1, 1, Double.NaN));
+        assertThrows(IllegalArgumentException.class, () -> playback.advance(0.1, Double.NEGATIVE_INFINITY, 4));
+        assertEquals(2, playback.time());
+    }
+
+    @Test
+    void pauseStopsTheClockAndStaysPaused() {
+        Playback playback = playingFrom(1);
+        playback.pause();
+        assertFalse(playback.isPlaying());
+        playback.pause();
+        assertFalse(playback.isPlaying());
+        playback.advance(0.5, 0, 2);
+        assertEquals(1, playback.time());
+    }
 }
