@@ -71,9 +71,18 @@ final class KeyframeEditor {
             case 'g' -> animation.toggleScheme();
             case '+', '=' -> edit(() -> track.resize(selected, AnimationModel.RADIUS_STEP));
             case '-' -> edit(() -> track.resize(selected, -AnimationModel.RADIUS_STEP));
-            case 'c' -> edit(() -> done(() -> track.recolour(selected)));
-            case 'a' -> edit(() -> done(() -> track.turn(selected, AnimationModel.ANGLE_STEP)));
-            case 'A' -> edit(() -> done(() -> track.turn(selected, -AnimationModel.ANGLE_STEP)));
+            case 'c' -> edit(() -> {
+                track.recolour(selected);
+                return "";
+            });
+            case 'a' -> edit(() -> {
+                track.turn(selected, AnimationModel.ANGLE_STEP);
+                return "";
+            });
+            case 'A' -> edit(() -> {
+                track.turn(selected, -AnimationModel.ANGLE_STEP);
+                return "";
+            });
             case '[' -> edit(() -> track.retime(selected, -1));
             case ']' -> edit(() -> track.retime(selected, 1));
             case '\b', '\u007f' -> edit(this::deleteSelected);
@@ -97,7 +106,7 @@ final class KeyframeEditor {
         followSelection();
     }
 
-    /** A key that changes the selected keyframe: refused without one, or by the track's rules. */
+    /** A key that changes the selected keyframe: refused without one, or by the track's rules ("" when done). */
     private void edit(Supplier<String> change) {
         if (selected < 0) {
             refusal = track.size() == 0 ? "click to add a keyframe first"
@@ -106,12 +115,6 @@ final class KeyframeEditor {
         }
         refusal = change.get();
         changed();
-    }
-
-    /** An edit that cannot be refused. */
-    private static String done(Runnable change) {
-        change.run();
-        return "";
     }
 
     private void playOrPause() {

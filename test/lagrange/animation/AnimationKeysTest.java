@@ -130,4 +130,27 @@ class AnimationKeysTest {
         type(model, "0");
         assertEquals("", model.message(), "keyframe 0 stands alone");
     }
+
+    @Test
+    void everyKeyOnAnEmptyAnimationSaysWhatToDoFirst() {
+        AnimationModel model = new AnimationModel(600, 600);
+        type(model, "+");
+        assertEquals("click to add a keyframe first", model.message());
+        type(model, "0");
+        assertEquals("no keyframes yet: click to add one", model.message());
+        AnimationModel three = threeKeyframes();
+        type(three, "9");
+        assertEquals("no keyframe 9: they are numbered 0 to 2", three.message(), "9, the last digit, is a digit too");
+        assertEquals(2, three.selected());
+    }
+
+    @Test
+    void aFirstKeyframeRetimedLaterMovesTheTimelinesStart() {
+        AnimationModel model = threeKeyframes();
+        type(model, "0]]]]]");
+        assertEquals(0.5, model.firstTime());
+        assertEquals(0.5, model.time());
+        model.press(model.timeline().left() - 10, model.timeline().y());
+        assertEquals(0.5, model.time(), "the timeline's left end is the first keyframe's time");
+    }
 }

@@ -65,5 +65,11 @@ class KeyframeTrackLimitsTest {
         assertEquals(1, track.under(0, 10), "the nearest of two within reach");
         assertEquals(1, track.hit(300, 300), "of keyframes 0 and 1 stacked exactly, the later, drawn on top");
         assertEquals(2, track.hit(312, 300));
+        // overlapping disks one above the other: the nearer centre in y decides
+        KeyframeTrack column = new KeyframeTrack(Area.window(600, 600));
+        column.add(100, 100);
+        column.add(100, 130);
+        assertEquals(0, column.hit(100, 110));
+        assertEquals(1, column.hit(100, 118));
     }
 }

@@ -54,4 +54,22 @@ class OvershootTest {
         assertEquals("the disk is off the window: a global polynomial does that; press g for local",
                 Overshoot.told(true, Set.of(), Scheme.GLOBAL));
     }
+
+    @Test
+    void exactlyOneLevelPastTheRangeIsStillNotWorthAWord() {
+        // red through 0, 8, 8 is 8 (3t - t^2) / 2: 9 at t = 1.5, the keyframes' 8 plus exactly VISIBLE;
+        // green through 8, 0, 0 is its mirror, -1 at t = 1.5; red 10, 18, 18 and green -2 one level further
+        KeyframeBlend edge = new KeyframeBlend(List.of(
+                new Keyframe(0, 0, 0, 20, 0, 8, 0, 0),
+                new Keyframe(1, 0, 0, 20, 8, 0, 0, 0),
+                new Keyframe(2, 0, 0, 20, 8, 0, 0, 0)), Scheme.GLOBAL);
+        assertEquals(9, edge.poseAt(1.5).orElseThrow().red(), "exactly, in doubles");
+        assertEquals(-1, edge.poseAt(1.5).orElseThrow().green());
+        assertEquals(Set.of(), Overshoot.at(edge, 1.5));
+        KeyframeBlend past = new KeyframeBlend(List.of(
+                new Keyframe(0, 0, 0, 20, 0, 16, 0, 0),
+                new Keyframe(1, 0, 0, 20, 16, 0, 0, 0),
+                new Keyframe(2, 0, 0, 20, 16, 0, 0, 0)), Scheme.GLOBAL);
+        assertEquals(Set.of(Attribute.RED, Attribute.GREEN), Overshoot.at(past, 1.5), "18 and -2: two levels out");
+    }
 }

@@ -116,4 +116,19 @@ class PlaybackTest {
         playback.advance(0.5, 0, 2);
         assertEquals(1, playback.time());
     }
+
+    @Test
+    void roundOffThatLandsExactlyOnTheLoopsEndStartsItOver() {
+        // 0.9 + (1.0 + 0.3 - 0.9) mod (1.1 - 0.9) is exactly 1.1 in doubles: the loop starts over at 0.9
+        Playback playback = playingFrom(1.0);
+        playback.advance(0.3, 0.9, 1.1);
+        assertEquals(0.9, playback.time());
+    }
+
+    @Test
+    void aSingleKeyframeHoldsTheTimeWhereverItIs() {
+        Playback playback = playingFrom(1);
+        playback.advance(0.5, 2, 2);
+        assertEquals(1, playback.time(), "first == last: nothing moves, not even onto the keyframe");
+    }
 }

@@ -19,6 +19,9 @@ class PictureNumberingTest {
         "P003.json; 4",
         "P999.jpg; 1000",
         "P1234.jpg P12.jpg; 1235",
+        // nine digits still count; ten would overflow an int and are passed over
+        "P123456789.jpg; 123456790",
+        "P1234567890.jpg P5.jpg; 6",
         "P01.png P002.jpeg xP009.jpg P009.jpg.bak; 0"
     })
     void nextIsOnePastTheHighestSnapshot(String names, int expected) {
