@@ -35,6 +35,8 @@ class AnimationModelTest {
         for (String action : List.of("click", "0-9", "+ / -", "c:", "a / A", "[ / ]", "g:", "SPACE", "BACKSPACE")) {
             assertTrue(model.help().contains(action), action);
         }
+        assertFalse(model.help().contains("snap") || model.help().contains("TAB"),
+                "the keys every mode shares are the header's, not the mode's help");
     }
 
     @Test

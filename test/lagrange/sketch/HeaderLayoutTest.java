@@ -150,4 +150,10 @@ class HeaderLayoutTest {
         assertTrue(!blank(g, 0, bandTop + 3, g.width, g.height), "the help is drawn");
         assertTrue(blank(g, 0, g.height - 3, g.width, g.height), "and ends above the window's bottom");
     }
+
+    @Test
+    void theModeLineSaysTheKeysEveryModeShares() {
+        assertTrue(Header.modeLine(2, 3, "animation").equals(
+                "mode 3 of 3: animation      p: snap   TAB: next mode   ESC: quit"), Header.modeLine(2, 3, "animation"));
+    }
 }
