@@ -129,6 +129,15 @@ class AnimationKeysTest {
         assertTrue(model.message().startsWith("keyframe 1 is on keyframe 2"), model.message());
         type(model, "0");
         assertEquals("", model.message(), "keyframe 0 stands alone");
+        model.press(300, 400); // keyframe 2, back where it was
+        model.drag(500, 150);
+        model.release();
+        model.press(100, 100);
+        model.drag(300, 400);
+        model.release();
+        assertTrue(model.message().startsWith("keyframe 0 is on keyframe 1"), "keyframe 0 is one too: " + model.message());
+        type(model, "1");
+        assertTrue(model.message().startsWith("keyframe 1 is on keyframe 0"), "so is keyframe 0: " + model.message());
     }
 
     @Test

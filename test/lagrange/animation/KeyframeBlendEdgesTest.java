@@ -67,7 +67,19 @@ class KeyframeBlendEdgesTest {
             IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                     () -> new KeyframeBlend(bad, Scheme.GLOBAL));
             assertTrue(e.getMessage().contains("strictly increasing"), e.getMessage());
+            assertTrue(e.getMessage().startsWith("keyframe 1 is at 1.0 s, not after keyframe 0 at "), e.getMessage());
         }
+    }
+
+    @Test
+    void theBlendKeepsItsSchemeClampsOnlyFiniteTimesAndSamplesTwoPointsAtLeast() {
+        KeyframeBlend blend = new KeyframeBlend(along(3, s -> s), Scheme.LOCAL);
+        assertEquals(Scheme.LOCAL, blend.scheme());
+        assertThrows(IllegalArgumentException.class, () -> blend.clampTime(Double.NaN));
+        PathSamples ends = blend.samplePath(2);
+        assertEquals(2, ends.size(), "two samples, the first and last keyframes");
+        assertEquals(0, ends.time(0));
+        assertEquals(2, ends.time(1));
     }
 
     @Test

@@ -28,6 +28,7 @@ class KeyframeTrackLimitsTest {
         assertEquals(KeyframeTrack.MIN_RADIUS, new KeyframeTrack(new Area(0, 0, 8, 8)).maxRadius(),
                 "never below the smallest");
         assertEquals(25, new KeyframeTrack(new Area(10, 20, 110, 520)).maxRadius(), "the width, 100, is the shorter");
+        assertEquals(25, new KeyframeTrack(new Area(10, 20, 510, 120)).maxRadius(), "the height, 100, is the shorter");
     }
 
     @Test

@@ -1,5 +1,6 @@
 package lagrange.animation;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -44,5 +45,11 @@ class PathSamplesTest {
         assertEquals(6, path.x(1));
         assertEquals(9, path.y(1));
         assertEquals(0, PathSamples.empty().size());
+        assertArrayEquals(THREE, path.times());
+        assertArrayEquals(new double[] {8, 9, 10}, path.ys());
+        path.times()[0] = 99;
+        path.ys()[0] = 99;
+        assertEquals(0, path.time(0), "copies out: the samples stay as given");
+        assertEquals(8, path.y(0));
     }
 }
