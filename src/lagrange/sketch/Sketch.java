@@ -2,17 +2,18 @@ package lagrange.sketch;
 
 import java.io.File;
 import java.util.List;
-import lagrange.animation.AnimationModel;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.files.DataFiles;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
+import lagrange.mode.Notice;
 import lagrange.plot.FunctionPlot;
 import processing.core.PApplet;
 
 /**
  * The window: it hands each event to the current mode's model as plain numbers, and each frame
- * asks the mode's view to draw. TAB goes to the next mode; 'p' snaps a picture in every mode.
+ * asks the mode's view to draw. TAB goes to the next mode; 'p' (or 'P') snaps a picture in every
+ * mode, of a frame drawn without the sketch's notice, so that no picture shows an earlier snap's.
  */
 public class Sketch extends PApplet {
 
@@ -22,9 +23,13 @@ public class Sketch extends PApplet {
     private int current;
     private Header header;
     private Snapshots snapshots;
-    private String notice = "";
+    private Notice notice = Notice.NONE;
+    /** 'p' was typed: the next frame is drawn without the notice and saved. */
+    private boolean snapRequested;
     private int lastMillis;
     private Opener opener;
+    /** What the last opened file is (or why it did not open): shown until the next press or key. */
+    private String opening = "";
 
     public static void main(String[] args) {
         PApplet.main(Sketch.class, args);
@@ -41,13 +46,13 @@ public class Sketch extends PApplet {
         Fonts fonts = new Fonts();
         File data = DataFiles.folder(sketchFile(""));
         header = new Header(data, this, fonts);
-        surface.setTitle(header.title);
+        surface.setTitle(header.title());
         snapshots = new Snapshots(sketchFile("pictures"));
         Area points = Header.freeArea(width, height, NumberedDisk.DIAMETER / 2);
         views = List.of(
                 new FunctionPlotView(new FunctionPlot(width, points), fonts),
                 new SubdivisionCurveView(new SubdivisionCurve(points), fonts),
-                new AnimationView(new AnimationModel(AnimationView.keyframeArea(width, height)), fonts, width, height));
+                new AnimationView(AnimationView.model(width, height), fonts, width, height));
         // the one argument after the class name: a snapshot's or an example's JSON to open
         opener = new Opener(new File(data, "examples"), sketchFile("pictures"), views);
         if (args != null && args.length > 0) {
@@ -57,7 +62,7 @@ public class Sketch extends PApplet {
 
     /** Says what opening a file did, and goes to its mode if it opened. */
     private void show(Opener.Opened opened) {
-        notice = opened.message();
+        opening = opened.message();
         if (opened.view() >= 0) {
             mode().release();
             current = opened.view();
@@ -75,13 +80,20 @@ public class Sketch extends PApplet {
         mode().advance((now - lastMillis) / 1000.0);
         lastMillis = now;
         background(255);
-        views.get(current).draw(g);
-        header.draw(g, current, views.size(), views.get(current), notice);
+        View view = views.get(current);
+        view.draw(g);
+        String shown = notice.textAt(now).isEmpty() ? opening : notice.textAt(now);
+        header.draw(g, current, views.size(), view, snapRequested ? "" : shown);
+        if (snapRequested) {
+            snapRequested = false;
+            notice = new Notice(snapshots.snap(g, view.snapshot()), now);
+        }
     }
 
     @Override
     public void mousePressed() {
-        notice = "";
+        notice = Notice.NONE;
+        opening = "";
         mode().press(mouseX, mouseY);
     }
 
@@ -102,13 +114,14 @@ public class Sketch extends PApplet {
 
     @Override
     public void keyPressed() {
-        notice = "";
+        notice = Notice.NONE;
+        opening = "";
         if (key == TAB) {
             mode().release(); // a drag goes on in no mode but the one it began in
             current = (current + 1) % views.size();
-        } else if (key == 'p') {
-            notice = snapshots.snap(g, views.get(current).snapshot());
-        } else if (key == 'o') {
+        } else if (key == 'p' || key == 'P') {
+            snapRequested = true;
+        } else if (key == 'o' || key == 'O') {
             show(opener.next());
         } else if (key != CODED) {
             mode().key(key, mouseX, mouseY);

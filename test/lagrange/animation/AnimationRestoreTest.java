@@ -14,7 +14,7 @@ import org.junit.jupiter.api.Test;
 class AnimationRestoreTest {
 
     private static final Area AREA = new Area(25, 109, 575, 455);
-    private final AnimationModel animation = new AnimationModel(AREA);
+    private final AnimationModel animation = new AnimationModel(AREA, Timeline.atBottom(600, 600));
 
     private static Keyframe k(double time, double x, double y) {
         return new Keyframe(time, x, y, 20, 230, 57, 70, 0.5);

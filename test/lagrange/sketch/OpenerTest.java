@@ -36,7 +36,7 @@ class OpenerTest {
 
     final FunctionPlot plot = new FunctionPlot(Sketch.SIZE, area());
     final SubdivisionCurve curve = new SubdivisionCurve(area());
-    final AnimationModel animation = new AnimationModel(AnimationView.keyframeArea(Sketch.SIZE, Sketch.SIZE));
+    final AnimationModel animation = AnimationView.model(Sketch.SIZE, Sketch.SIZE);
     final List<View> views = List.of(new FunctionPlotView(plot, Offscreen.FONTS),
             new SubdivisionCurveView(curve, Offscreen.FONTS),
             new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE));
