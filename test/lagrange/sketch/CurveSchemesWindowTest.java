@@ -8,7 +8,6 @@ import java.awt.image.BufferedImage;
 import lagrange.Subdivision;
 import lagrange.curve.Scheme;
 import lagrange.curve.SubdivisionCurve;
-import lagrange.mode.Area;
 import org.junit.jupiter.api.Test;
 import processing.data.JSONObject;
 
@@ -42,7 +41,7 @@ class CurveSchemesWindowTest {
             assertEquals(CLICKS.length, data.getJSONArray("points").size());
 
             // the same curves, from a model given the same points and keys
-            SubdivisionCurve model = new SubdivisionCurve(new Area(0, 0, Sketch.SIZE - 1, Sketch.SIZE - 1));
+            SubdivisionCurve model = new SubdivisionCurve(Header.freeArea(Sketch.SIZE, Sketch.SIZE, NumberedDisk.DIAMETER / 2));
             for (int[] c : CLICKS) {
                 model.press(c[0], c[1]);
                 model.release();
@@ -71,7 +70,7 @@ class CurveSchemesWindowTest {
 
     /** In the window's drawing area, off the disks, the legend and every other curve. */
     private static boolean clear(SubdivisionCurve model, Scheme scheme, double[] p, int x, int y) {
-        if (y < 100 || y > 500 || x < 10 || x > Sketch.SIZE - 10
+        if (y < Header.TOP_BAND + 10 || y > 500 || x < 10 || x > Sketch.SIZE - 10
                 || y < CurveLegend.TOP + 4 * CurveLegend.LINE && x > Sketch.SIZE / 2) {
             return false;
         }

@@ -86,6 +86,11 @@ class PyramidViewTest {
         if (Math.abs(x - pyramid.probe()) < 2 * CLEARANCE || Math.abs(plot.curve()[x] - y) < upright) {
             return false;
         }
+        // the "t* = ..." label's opaque box, 16 px high, at one end of the probe
+        boolean nearAnEnd = y < plot.area().top() + 20 || y > panelBottom(plot) - 20;
+        if (nearAnEnd && Math.abs(x - pyramid.probe()) < 40) {
+            return false;
+        }
         for (int i = run + 1; i + level < 5; i++) {
             if (Math.abs(pyramid.curve(level, i)[x] - y) < upright) {
                 return false;
@@ -127,8 +132,8 @@ class PyramidViewTest {
         FunctionPlot plot = shown(1);
         plot.arrow(Arrow.RIGHT);
         PGraphics g = Offscreen.render(new FunctionPlotView(plot, Offscreen.FONTS));
-        // above the panel, between the curves
-        for (int y = 110; y < 170; y += 10) {
+        // above the panel, between the curves, below the "t* = " label
+        for (int y = (int) plot.area().top() + 16; y < plot.area().top() + 76; y += 10) {
             assertTrue(Pixels.close(Offscreen.pixel(g, 301, y), PyramidCurves.PROBE_COLOUR, Pixels.LOSSLESS_TOLERANCE),
                     "probe at y = " + y);
             assertTrue(Pixels.close(Offscreen.pixel(g, 305, y), 0xFFFFFFFF, 0), "only one column wide, at " + y);
@@ -199,7 +204,7 @@ class PyramidViewTest {
         plot.drag(400, 200);
         FunctionPlotView view = new FunctionPlotView(plot, Offscreen.FONTS);
         PGraphics g = Offscreen.render(view);
-        assertTrue(Pixels.close(Offscreen.pixel(g, 300, 120), PyramidCurves.PROBE_COLOUR, Pixels.LOSSLESS_TOLERANCE));
+        assertTrue(Pixels.close(Offscreen.pixel(g, 300, (int) plot.area().top() + 30), PyramidCurves.PROBE_COLOUR, Pixels.LOSSLESS_TOLERANCE));
         assertNull(plot.curve());
         assertFalse(view.snapshot().hasKey("tableau"));
         assertEquals(300, view.snapshot().getDouble("probe"));

@@ -47,7 +47,7 @@ class PyramidWindowTest {
             }
 
             // the probe's line at x = 301 above the panel, and the apex's red dot on the curve
-            assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), 301, 120, 1,
+            assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), 301, 160, 1,
                     PyramidCurves.PROBE_COLOUR, Pixels.TOLERANCE), "the probe at t* = 301");
             int apex = (int) Math.round(expected[n - 1][0]);
             assertTrue(Pixels.close(image.getRGB(301, apex - 3), FunctionPlotView.RECURSIVE_COLOUR, Pixels.TOLERANCE)
