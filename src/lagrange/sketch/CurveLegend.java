@@ -15,8 +15,8 @@ import processing.core.PGraphics;
 final class CurveLegend {
 
     static final int RIGHT_MARGIN = 10;
-    /** Just below the header's band, where the first line of the legend sits. */
-    static final int TOP = 90;
+    /** Just below the header's band (drawn over whatever lies under it), where the legend starts. */
+    static final int TOP = Header.TOP_BAND + 6;
     static final int LINE = 17;
     static final int SAMPLE_LENGTH = 22;
     private static final int PADDING = 6;
