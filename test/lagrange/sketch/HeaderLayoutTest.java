@@ -154,6 +154,6 @@ class HeaderLayoutTest {
     @Test
     void theModeLineSaysTheKeysEveryModeShares() {
         assertTrue(Header.modeLine(2, 3, "animation").equals(
-                "mode 3 of 3: animation      p: snap   TAB: next mode   ESC: quit"), Header.modeLine(2, 3, "animation"));
+                "mode 3 of 3: animation    p: snap   o: open   TAB: mode   ESC: quit"), Header.modeLine(2, 3, "animation"));
     }
 }
