@@ -68,4 +68,50 @@ class CurveRestoreTest {
         String refusal = curve.restore(state);
         assertTrue(refusal.contains(part), refusal);
     }
+
+    @Test
+    void theSchemesComeBackAndEveryCurveIsComputedAgain() {
+        curve.restore(state(3, p(100, 200), p(120, 205), p(300, 250), p(500, 200)));
+        double[][] chordal = curve.curves().points(Scheme.LECTURE);
+        curve.curves().points(Scheme.J_SPLINE);
+        CurveState schemes = new CurveState(List.of(p(100, 200), p(120, 205), p(300, 250), p(500, 200)), 3,
+                "uniform", Optional.of(new CurveState.JSpline(true, 1.5)), true);
+        assertEquals("", curve.restore(schemes));
+        CurveSettings settings = curve.settings();
+        assertEquals(Subdivision.Parametrization.UNIFORM, settings.parametrization());
+        assertEquals(1.5, settings.s());
+        assertTrue(settings.shows(Scheme.J_SPLINE) && settings.shows(Scheme.GLOBAL));
+        double[][] points = {{100, 200}, {120, 205}, {300, 250}, {500, 200}};
+        double[][] uniform = curve.curves().points(Scheme.LECTURE);
+        assertTrue(java.util.Arrays.deepEquals(Subdivision.refine(points, 3, Subdivision.Parametrization.UNIFORM),
+                uniform), "the lecture's curve with the restored t-values, not the cached chordal one");
+        assertTrue(!java.util.Arrays.deepEquals(chordal, uniform), "uniform differs from chordal at the short edge");
+        assertTrue(java.util.Arrays.deepEquals(Subdivision.jSpline(points, 3, 1.5), curve.curves().points(Scheme.J_SPLINE)),
+                "the J-spline with the restored s");
+    }
+
+    @Test
+    void sIsKeptToTheQuartersWithinMinusOneToThreeAsTheKeysKeepIt() {
+        assertEquals(0.5, restoredS(0.6), "the nearest quarter");
+        assertEquals(0.75, restoredS(0.7));
+        assertEquals(3, restoredS(7), "at most 3");
+        assertEquals(-1, restoredS(-9), "at least -1");
+    }
+
+    @Test
+    void aFileWithoutSchemesHidesThemAndKeepsS() {
+        curve.key('j', 0, 0);
+        curve.key('g', 0, 0);
+        curve.key(']', 0, 0);
+        assertEquals("", curve.restore(state(2, p(100, 200), p(300, 250))));
+        assertTrue(curve.settings().shows(Scheme.J_SPLINE), "no jSpline field: the J-spline stays as it was");
+        assertTrue(!curve.settings().shows(Scheme.GLOBAL), "global false: hidden");
+        assertEquals(0.75, curve.settings().s());
+    }
+
+    private double restoredS(double s) {
+        curve.restore(new CurveState(List.of(p(100, 200), p(300, 250)), 2, "chordal",
+                Optional.of(new CurveState.JSpline(false, s)), false));
+        return curve.settings().s();
+    }
 }

@@ -47,7 +47,8 @@ class PlotRestoreTest {
         assertNotNull(curve);
         assertEquals(100 + 0.5 * 100, curve[100], 1e-12, "the line through the two points in use");
         plot.drag(500, 500);
-        assertEquals(50, plot.t(0), "the press before opening holds nothing after it");
+        assertEquals("2 of 3, selected 1, ITERATIVE: (50.0, 100.0) (150.0, 200.0) (250.0, 300.0)", described(),
+                "the press before opening holds nothing after it");
     }
 
     @Test
@@ -106,5 +107,29 @@ class PlotRestoreTest {
     private void assertRefused(String part, PlotState state) {
         String refusal = plot.restore(state);
         assertTrue(refusal.contains(part), refusal);
+    }
+
+    @Test
+    void oneSinglePointInUseCanOnlyBeSelectedAsPointZero() {
+        String refused = plot.restore(state(1, 1, 50, 100, 150, 200));
+        assertTrue(refused.contains("selected is 1"), refused);
+        assertEquals(5, plot.n(), "nothing changed");
+    }
+
+    @Test
+    void thePyramidViewComesBackWithItsProbeKeptOnThePlotAndItsLevel() {
+        PlotState shown = new PlotState(state(4, -1, 50, 100, 150, 200, 250, 300, 350, 250).constraints(), 4, -1,
+                Method.ITERATIVE, Optional.of(new PlotState.Pyramid(250, 2)));
+        assertEquals("", plot.restore(shown));
+        assertTrue(plot.pyramid().isShown());
+        assertEquals(250, plot.pyramid().probe());
+        assertEquals(2, plot.pyramid().level());
+        PlotState far = new PlotState(shown.constraints(), 4, -1, Method.ITERATIVE,
+                Optional.of(new PlotState.Pyramid(10_000, 3)));
+        assertEquals("", plot.restore(far));
+        assertEquals(599, plot.pyramid().probe(), "the last column");
+        assertEquals(3, plot.pyramid().level());
+        assertEquals("", plot.restore(state(4, -1, 50, 100, 150, 200, 250, 300, 350, 250)));
+        assertTrue(!plot.pyramid().isShown(), "no probe in the file: the view is off");
     }
 }
