@@ -11,20 +11,19 @@ import processing.core.PGraphics;
  * (Java2D's cost grows with the vertices it strokes, and at high levels most of them lie on a
  * straight chord to well within a pixel), clipped to the window (the global polynomial swings
  * far beyond it). While a point is held, the lecture's "local control" is shown: the curve as it
- * was at the press stays as a thin pale ghost, what has not moved since is faded, and what moved
- * is in full colour.
+ * was at the press stays faded ({@link PressLayer} draws it once per press), and over it only
+ * what moved since is stroked, in full colour, each frame.
  */
 final class CurveStroke {
 
     static final float WEIGHT = 3;
-    static final float GHOST_WEIGHT = 1.5f;
-    /** The alpha of a curve's unmoved part and of its ghost while a point is held: pale, yet there. */
+    /** How strongly a faded curve shows its colour over the white: pale, yet there. */
     static final int FADED_ALPHA = 0x50;
 
     private final Scheme scheme;
     private final int colour;
     private final DrawnVertices current = new DrawnVertices();
-    private final DrawnVertices ghost = new DrawnVertices();
+    private final DrawnVertices atPress = new DrawnVertices();
     private final double[] clipped = new double[4];
 
     CurveStroke(Scheme scheme, int colour) {
@@ -32,47 +31,52 @@ final class CurveStroke {
         this.colour = colour;
     }
 
+    /**
+     * {@code colour} as it looks drawn with {@link #FADED_ALPHA} on white, but opaque: where the
+     * curves do not cross it looks the same, and Java2D strokes an opaque colour faster.
+     */
     static int faded(int colour) {
-        return FADED_ALPHA << 24 | colour & 0xFFFFFF;
+        int opaque = 0xFF000000;
+        for (int shift = 0; shift <= 16; shift += 8) {
+            int channel = colour >> shift & 0xFF;
+            opaque |= (channel * FADED_ALPHA + 0xFF * (0xFF - FADED_ALPHA) + 0x7F) / 0xFF << shift;
+        }
+        return opaque;
     }
 
+    /** The curve in full colour; while a point is held, only the chords of it that moved since the press. */
     void draw(PGraphics g, Curves curves) {
         double[][] curve = curves.points(scheme);
-        int step = curves.step(scheme);
-        current.update(curve, step, curves.version(scheme));
-        boolean comparing = curves.comparing(scheme);
-        if (comparing) {
-            double[][] atPress = curves.atPress(scheme);
-            ghost.update(atPress, step, curves.pressVersion(scheme));
-            g.strokeWeight(GHOST_WEIGHT);
-            stroke(g, atPress, ghost, curves);
-        }
-        g.strokeWeight(WEIGHT);
-        stroke(g, curve, current, comparing ? curves : null);
+        current.update(curve, curves.step(scheme), curves.version(scheme));
+        stroke(g, curve, current, curves.comparing(scheme) ? curves : null, colour);
+    }
+
+    /** The curve as it was at the held point's press, faded, whole. */
+    void drawAtPress(PGraphics g, Curves curves) {
+        double[][] curve = curves.atPress(scheme);
+        atPress.update(curve, curves.step(scheme), curves.pressVersion(scheme));
+        stroke(g, curve, atPress, null, faded(colour));
     }
 
     /**
-     * The kept vertices of {@code curve} as runs of shapes; with {@code moved} given, each chord
-     * in full colour if an end of it moved since the press, else faded; without, all in full
-     * colour. Of the ghost only the chords that moved are drawn, faded: elsewhere the faded
-     * curve lies on it.
+     * The kept vertices of {@code curve} in {@code strokeColour} as runs of shapes; with
+     * {@code moved} given, only the chords an end of which moved since the press.
      */
-    private void stroke(PGraphics g, double[][] curve, DrawnVertices drawn, Curves moved) {
-        boolean ghostly = drawn == ghost;
+    private void stroke(PGraphics g, double[][] curve, DrawnVertices drawn, Curves moved, int strokeColour) {
         // a little beyond the window, so that no clipped end shows its cap
         double margin = WEIGHT;
         g.noFill();
+        g.stroke(strokeColour);
+        g.strokeWeight(WEIGHT);
         boolean open = false;
-        boolean openFull = false;
         for (int k = 1; k < drawn.count; k++) {
             double[] a = curve[drawn.kept[k - 1]];
             double[] b = curve[drawn.kept[k]];
             boolean changed = moved == null
                     || moved.moved(scheme, drawn.kept[k - 1]) || moved.moved(scheme, drawn.kept[k]);
-            boolean full = changed && !ghostly;
-            boolean visible = (changed || !ghostly) && Clipping.segment(a[0], a[1], b[0], b[1],
+            boolean visible = changed && Clipping.segment(a[0], a[1], b[0], b[1],
                     -margin, -margin, g.width + margin, g.height + margin, clipped);
-            boolean continues = visible && open && full == openFull && clipped[0] == a[0] && clipped[1] == a[1];
+            boolean continues = visible && open && clipped[0] == a[0] && clipped[1] == a[1];
             if (open && !continues) {
                 g.endShape();
                 open = false;
@@ -81,11 +85,9 @@ final class CurveStroke {
                 continue;
             }
             if (!open) {
-                g.stroke(full ? colour : faded(colour));
                 g.beginShape();
                 g.vertex((float) clipped[0], (float) clipped[1]);
                 open = true;
-                openFull = full;
             }
             g.vertex((float) clipped[2], (float) clipped[3]);
             if (clipped[2] != b[0] || clipped[3] != b[1]) {

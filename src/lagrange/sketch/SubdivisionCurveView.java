@@ -30,6 +30,7 @@ final class SubdivisionCurveView implements View {
     private final SubdivisionCurve curve;
     private final Fonts fonts;
     private final Map<Scheme, CurveStroke> strokes = new EnumMap<>(Scheme.class);
+    private final PressLayer pressLayer = new PressLayer();
 
     SubdivisionCurveView(SubdivisionCurve curve, Fonts fonts) {
         this.curve = curve;
@@ -64,6 +65,7 @@ final class SubdivisionCurveView implements View {
         g.endShape();
 
         Curves curves = curve.curves();
+        pressLayer.draw(g, curves, DRAWING_ORDER, strokes);
         for (Scheme scheme : DRAWING_ORDER) {
             if (curve.settings().shows(scheme)) {
                 strokes.get(scheme).draw(g, curves);

@@ -175,7 +175,7 @@ class SubdivisionCurveSchemesViewTest {
                 SubdivisionCurveView.CURVE_COLOUR), "not in full colour");
         assertTrue(Offscreen.near(g, (int) Math.round(near[0]), (int) Math.round(near[1]), 1,
                 SubdivisionCurveView.CURVE_COLOUR), "beside the dragged point, in full colour");
-        // the ghost: where the curve was at the press, beside the dragged point, a pale thin line
+        // the ghost: where the curve was at the press, beside the dragged point, faded
         double[] was = curve.curves().atPress(Scheme.LECTURE)[6 * step];
         assertTrue(Offscreen.near(g, (int) Math.round(was[0]), (int) Math.round(was[1]) + 12, 12, pale),
                 "the ghost of the press-time curve near the point's old place");
@@ -183,6 +183,23 @@ class SubdivisionCurveSchemesViewTest {
         PGraphics after = Offscreen.render(view);
         assertTrue(Offscreen.near(after, (int) Math.round(far[0]), (int) Math.round(far[1]), 1,
                 SubdivisionCurveView.CURVE_COLOUR), "let go, all in full colour again");
+        assertFalse(Offscreen.near(after, (int) Math.round(was[0]), (int) Math.round(was[1]), 1, pale),
+                "let go, no ghost");
+
+        // the press-time curve is drawn once per press: the next press must show its own
+        curve.press(zigzag[2][0], zigzag[2][1]);
+        curve.drag(zigzag[2][0], zigzag[2][1] - 60);
+        PGraphics second = Offscreen.render(view);
+        assertFalse(Offscreen.near(second, (int) Math.round(was[0]), (int) Math.round(was[1]), 1, pale),
+                "the first press's ghost is gone");
+        double[] stillNear = curve.refined()[6 * step - step / 2];
+        assertTrue(Offscreen.near(second, (int) Math.round(stillNear[0]), (int) Math.round(stillNear[1]), 1, pale),
+                "beside point 6, which the second drag did not move, faded");
+        assertFalse(Offscreen.near(second, (int) Math.round(stillNear[0]), (int) Math.round(stillNear[1]), 1,
+                SubdivisionCurveView.CURVE_COLOUR), "and not in full colour");
+        double[] nearTwo = curve.refined()[2 * step + step / 2];
+        assertTrue(Offscreen.near(second, (int) Math.round(nearTwo[0]), (int) Math.round(nearTwo[1]), 1,
+                SubdivisionCurveView.CURVE_COLOUR), "beside point 2, dragged now, in full colour");
     }
 
     /** The opaque colour a translucent one gives drawn once on white. */
