@@ -1,7 +1,6 @@
 package lagrange.plot;
 
 import java.util.Arrays;
-import lagrange.Neville;
 import lagrange.Neville.Method;
 import lagrange.mode.Area;
 import lagrange.mode.Grab;
@@ -27,12 +26,7 @@ public final class FunctionPlot implements Mode {
     private Method method = Method.RECURSIVE;
     private String notice = "";
 
-    private final double[] columns;
-    private final double[] curve;
-    private boolean stale = true;
-    private String curveProblem = "";
-    /** How often the curve was computed: tests check that a frame without an edit costs nothing. */
-    int computations;
+    private final PlotCurve curve;
 
     /** A plot over a whole window of the given size in pixels, with the lecture's five constraints. */
     public FunctionPlot(int width, int height) {
@@ -48,17 +42,17 @@ public final class FunctionPlot implements Mode {
             throw new IllegalArgumentException("a plot needs at least one column, not " + columns);
         }
         constraints = new Constraints(area, LECTURE_TS, LECTURE_YS);
-        this.columns = new double[columns];
-        Arrays.setAll(this.columns, x -> x);
-        curve = new double[columns];
-        pyramid = new Pyramid(constraints, this.columns);
+        double[] xs = new double[columns];
+        Arrays.setAll(xs, x -> x);
+        curve = new PlotCurve(constraints, xs);
+        pyramid = new Pyramid(constraints, xs);
     }
 
     /**
-     * Opens a saved plot: its constraints, n, selection and method, by the plot's own rules
-     * ({@link Constraints#restore}: the clamps and refusals the mouse and '.' get). Returns "" or
-     * what was refused; a refused state changes nothing. It applies what this plot holds; the
-     * state's pyramid is for the view that shows it.
+     * Opens a saved plot: its constraints, n, selection, method and pyramid view (shown, probe,
+     * level; off when the state has none), by the plot's own rules ({@link Constraints#restore}:
+     * the clamps and refusals the mouse and '.' get). Returns "" or what was refused; a refused
+     * state changes nothing.
      */
     public String restore(PlotState state) {
         int used = state.n();
@@ -76,7 +70,7 @@ public final class FunctionPlot implements Mode {
                     .orElse(pyramid.probe()), state.pyramid().map(PlotState.Pyramid::level).orElse(pyramid.level()));
             notice = "";
             grab.end();
-            stale = true;
+            curve.edited();
         }
         return refused;
     }
@@ -103,7 +97,7 @@ public final class FunctionPlot implements Mode {
     public void drag(double x, double y) {
         if (grab.isHeld()) {
             constraints.move(grab.index(), grab.x(x), grab.y(y));
-            stale = true;
+            curve.edited();
         }
     }
 
@@ -120,7 +114,7 @@ public final class FunctionPlot implements Mode {
         } else if (key == 'r' || key == 'R' || key == 'i' || key == 'I') {
             // Shift and Caps Lock give the upper case, which means nothing else here
             method = Character.toLowerCase(key) == 'r' ? Method.RECURSIVE : Method.ITERATIVE;
-            stale = true;
+            curve.edited();
         } else if (key == 'v') {
             pyramid.toggle();
         } else if (key == ',') {
@@ -159,7 +153,7 @@ public final class FunctionPlot implements Mode {
             selected = -1;
             grab.end(); // a hidden point is not dragged on: the drag ends with its point
         }
-        stale = true;
+        curve.edited();
     }
 
     /** '.' shows the next hidden point, or when all are in use appends one at the mouse. */
@@ -172,7 +166,7 @@ public final class FunctionPlot implements Mode {
         if (notice.isEmpty()) {
             selected = constraints.count() - 1;
             grab.end();
-            stale = true;
+            curve.edited();
         }
     }
 
@@ -182,22 +176,15 @@ public final class FunctionPlot implements Mode {
      * model's own, refreshed only after an edit: read it, do not keep or change it.
      */
     public double[] curve() {
-        if (stale) {
-            stale = false;
-            computations++;
-            curveProblem = constraints.sharedT();
-            if (curveProblem.isEmpty()) {
-                Neville.sample(method, constraints.usedTs(), constraints.usedYs(), columns, curve);
-            }
-        }
-        return curveProblem.isEmpty() ? curve : null;
+        return curve.values(method);
     }
 
     /** A refused edit, and why there is no curve: both, when both apply. */
     @Override
     public String message() {
         curve();
-        return notice.isEmpty() || curveProblem.isEmpty() ? notice + curveProblem : notice + "; " + curveProblem;
+        String problem = curve.problem();
+        return notice.isEmpty() || problem.isEmpty() ? notice + problem : notice + "; " + problem;
     }
 
     /** How many constraints the polynomial goes through (the first n). */
@@ -235,6 +222,11 @@ public final class FunctionPlot implements Mode {
 
     public double y(int i) {
         return constraints.y(check(i));
+    }
+
+    /** How often the curve was computed (for tests: a frame without an edit costs nothing). */
+    int curveComputations() {
+        return curve.computations;
     }
 
     private int check(int i) {

@@ -199,12 +199,12 @@ class FunctionPlotTest {
         plot.key('1', 0, 0);
         plot.press(100, 300);
         plot.curve();
-        assertEquals(1, plot.computations, "frames, a selection and a press change nothing");
+        assertEquals(1, plot.curveComputations(), "frames, a selection and a press change nothing");
         plot.drag(100, 320);
         plot.drag(100, 330);
         assertTrue(plot.curve()[250] != value, "a drag changes the curve");
         plot.curve();
-        assertEquals(2, plot.computations, "two drags in one frame: one computation");
+        assertEquals(2, plot.curveComputations(), "two drags in one frame: one computation");
     }
 
     @Test
@@ -275,7 +275,7 @@ class FunctionPlotTest {
         plot.arrow(lagrange.mode.Mode.Arrow.RIGHT);
         plot.hover(123, 456);
         plot.curve();
-        assertEquals(1, plot.computations);
+        assertEquals(1, plot.curveComputations());
     }
 
     @Test
