@@ -1,7 +1,9 @@
 package lagrange.sketch;
 
+import java.awt.RenderingHints;
 import lagrange.plot.ProbeValues;
 import lagrange.plot.Pyramid;
+import processing.awt.PGraphicsJava2D;
 import processing.core.PConstants;
 import processing.core.PGraphics;
 
@@ -48,9 +50,13 @@ final class PyramidCurves {
         if (level >= 2) {
             g.stroke(BELOW_COLOUR);
             g.strokeWeight(BELOW_WEIGHT);
+            // the faint one-pixel context lines are drawn aliased: antialiasing was two thirds of
+            // the pyramid's stroking time, and on a pale grey hairline its steps hardly show
+            Object hint = antialiasing(g, RenderingHints.VALUE_ANTIALIAS_OFF);
             for (int i = 0; i + level - 1 < n; i++) {
                 FunctionPlotView.polyline(g, pyramid.curve(level - 1, i));
             }
+            antialiasing(g, hint);
         }
         g.strokeWeight(RUN_WEIGHT);
         for (int i = 0; i + level < n; i++) {
@@ -58,6 +64,16 @@ final class PyramidCurves {
             FunctionPlotView.polyline(g, pyramid.curve(level, i));
         }
         g.strokeJoin(PConstants.MITER);
+    }
+
+    /** Sets Java2D's antialiasing hint (other renderers are left alone); returns the one it replaced. */
+    private static Object antialiasing(PGraphics g, Object value) {
+        if (!(g instanceof PGraphicsJava2D java2d) || java2d.g2 == null || value == null) {
+            return null;
+        }
+        Object old = java2d.g2.getRenderingHint(RenderingHints.KEY_ANTIALIASING);
+        java2d.g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, value);
+        return old;
     }
 
     /** The probe's line from {@code top} to {@code bottom}, with t* written at the end the panel leaves free. */
