@@ -108,4 +108,38 @@ class GlobalCurveTest {
         global.compute(points(new double[] {0, 0}, new double[] {599, 599}), WINDOW);
         assertFalse(global.leaves());
     }
+
+    @Test
+    void samplesAreNevillesBitForBitAtThirtyPoints() {
+        // x and y share each blend weight: the values must still be Neville.sample's exactly
+        List<double[]> clicked = new ArrayList<>();
+        for (int i = 0; i < 30; i++) {
+            clicked.add(new double[] {20 + 19.5 * i, i % 2 == 0 ? 200 + i : 420 - 0.5 * i});
+        }
+        global.compute(clicked, WINDOW);
+        double[][] samples = global.samples();
+        int step = global.samplesPerEdge();
+        double[] ts = new double[30];
+        double[] xs = new double[30];
+        double[] ys = new double[30];
+        for (int i = 0; i < 30; i++) {
+            xs[i] = clicked.get(i)[0];
+            ys[i] = clicked.get(i)[1];
+            ts[i] = i == 0 ? 0 : ts[i - 1] + Math.hypot(xs[i] - xs[i - 1], ys[i] - ys[i - 1]);
+        }
+        double[] at = new double[samples.length];
+        for (int s = 0; s + 1 < at.length; s++) {
+            int edge = s / step;
+            at[s] = ts[edge] + (ts[edge + 1] - ts[edge]) * (s % step) / step;
+        }
+        at[at.length - 1] = ts[29];
+        double[] x = new double[at.length];
+        double[] y = new double[at.length];
+        Neville.sample(Neville.Method.ITERATIVE, ts, xs, at, x);
+        Neville.sample(Neville.Method.ITERATIVE, ts, ys, at, y);
+        for (int s = 0; s < at.length; s++) {
+            assertEquals(x[s], samples[s][0], 0, "x of sample " + s);
+            assertEquals(y[s], samples[s][1], 0, "y of sample " + s);
+        }
+    }
 }
