@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import java.awt.image.BufferedImage;
 import java.util.Arrays;
 import java.util.Map;
 import lagrange.curve.Curves;
@@ -11,7 +12,8 @@ import processing.core.PGraphics;
  * The curves as they were when the held point was pressed, faded, drawn once per press into an
  * offscreen image and copied onto the window each frame: stroking thick antialiased curves is
  * what a frame of the curve mode costs, and while a point is dragged the subdivision curves move
- * only near it, so that each frame strokes only what moved.
+ * only near it, so that each frame strokes only what moved. The layer is opaque, filled with
+ * the frame's background, so that copying it is a blit: it is drawn first, under everything.
  */
 final class PressLayer {
 
@@ -19,6 +21,8 @@ final class PressLayer {
     private final int[] shownPresses = new int[Scheme.values().length];
     private final int[] wantedPresses = new int[Scheme.values().length];
     private PGraphicsJava2D layer;
+    /** The layer as an opaque image, so that the copy each frame is a blit, not a blend per pixel. */
+    private BufferedImage opaque;
 
     /**
      * Draws, back to front in {@code order}, the press-time curve of each scheme whose moved
@@ -39,7 +43,20 @@ final class PressLayer {
                 || !Arrays.equals(shownPresses, wantedPresses)) {
             redraw(g, curves, order, strokes);
         }
-        g.image(layer, 0, 0);
+        copy(g);
+    }
+
+    /**
+     * The layer onto g at (0, 0). Processing's image() blends it from its cache pixel by pixel,
+     * through Java2D's interpolating transform even at 1:1; onto a Java2D canvas the opaque copy
+     * drawn at an integer offset is a blit, the same pixels.
+     */
+    private void copy(PGraphics g) {
+        if (g instanceof PGraphicsJava2D java2d && java2d.g2 != null && opaque != null) {
+            java2d.g2.drawImage(opaque, 0, 0, null);
+        } else {
+            g.image(layer, 0, 0);
+        }
     }
 
     private void redraw(PGraphics g, Curves curves, Scheme[] order, Map<Scheme, CurveStroke> strokes) {
@@ -51,13 +68,20 @@ final class PressLayer {
             layer.setSize(g.width, g.height);
         }
         layer.beginDraw();
-        layer.clear();
+        layer.background(Sketch.BACKGROUND); // opaque: the copy replaces the frame's background
         for (Scheme scheme : order) {
             if (wantedPresses[scheme.ordinal()] >= 0) {
                 strokes.get(scheme).drawAtPress(layer, curves);
             }
         }
         layer.endDraw();
+        opaque = null;
+        if (layer.image instanceof BufferedImage image && layer.pixelDensity == 1) {
+            opaque = new BufferedImage(image.getWidth(), image.getHeight(), BufferedImage.TYPE_INT_RGB);
+            java.awt.Graphics2D copy = opaque.createGraphics();
+            copy.drawImage(image, 0, 0, null);
+            copy.dispose();
+        }
         System.arraycopy(wantedPresses, 0, shownPresses, 0, shownPresses.length);
     }
 }

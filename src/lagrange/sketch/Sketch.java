@@ -18,6 +18,8 @@ import processing.core.PApplet;
 public class Sketch extends PApplet {
 
     static final int SIZE = 600;
+    /** The grey level every frame starts from (white); the curve mode's press layer is filled with it too. */
+    static final int BACKGROUND = 255;
 
     private List<View> views;
     private int current;
@@ -79,7 +81,7 @@ public class Sketch extends PApplet {
         int now = millis();
         mode().advance((now - lastMillis) / 1000.0);
         lastMillis = now;
-        background(255);
+        background(BACKGROUND);
         View view = views.get(current);
         view.draw(g);
         String shown = notice.textAt(now).isEmpty() ? opening : notice.textAt(now);

@@ -55,6 +55,9 @@ final class SubdivisionCurveView implements View {
 
     @Override
     public void draw(PGraphics g) {
+        Curves curves = curve.curves();
+        // first: while a point is held the layer is opaque and covers the background
+        pressLayer.draw(g, curves, DRAWING_ORDER, strokes);
         g.noFill();
         g.stroke(POLYGON_COLOUR);
         g.strokeWeight(1);
@@ -64,8 +67,6 @@ final class SubdivisionCurveView implements View {
         }
         g.endShape();
 
-        Curves curves = curve.curves();
-        pressLayer.draw(g, curves, DRAWING_ORDER, strokes);
         for (Scheme scheme : DRAWING_ORDER) {
             if (curve.settings().shows(scheme)) {
                 strokes.get(scheme).draw(g, curves);
