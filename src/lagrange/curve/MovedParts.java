@@ -55,8 +55,12 @@ final class MovedParts {
         if (allMoved) {
             return;
         }
+        // squared, without Math.hypot: a drag compares every sample of every curve each frame;
+        // a square that overflows is infinite, still beyond MOVED, and one that underflows is 0
         for (int k = 0; k < curve.length; k++) {
-            moved[k] = Math.hypot(curve[k][0] - atPress[k][0], curve[k][1] - atPress[k][1]) > MOVED;
+            double dx = curve[k][0] - atPress[k][0];
+            double dy = curve[k][1] - atPress[k][1];
+            moved[k] = dx * dx + dy * dy > MOVED * MOVED;
         }
     }
 
