@@ -26,6 +26,8 @@ final class RunCurves {
     private final int[] sampledAt = new int[Constraints.MAX];
     /** How many levels were sampled: tests check that a frame without an edit samples none. */
     int samplings;
+    /** How many runs were sampled: tests check that a drag samples only the runs through the point. */
+    int runSamplings;
 
     RunCurves(Constraints constraints, double[] columns) {
         this.constraints = constraints;
@@ -61,6 +63,7 @@ final class RunCurves {
             complete[j][i] = false;
             System.arraycopy(ts, i, runTs[j][i], 0, j + 1);
             System.arraycopy(ys, i, runYs[j][i], 0, j + 1);
+            runSamplings++;
             Neville.sample(Method.ITERATIVE, runTs[j][i], runYs[j][i], columns, samples[j][i]);
             complete[j][i] = true;
         }

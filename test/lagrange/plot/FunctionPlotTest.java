@@ -330,4 +330,28 @@ class FunctionPlotTest {
         assertEquals(6, plot.count(), plot.message());
         assertEquals(0, plot.t(5));
     }
+
+    @org.junit.jupiter.api.Test
+    void theCurveFollowsEveryChangeOfThePointsInUseAndOfTheMethod() {
+        FunctionPlot plot = new FunctionPlot(600, 600);
+        double[] ts = {10, 100, 200, 400, 590};
+        double[] ys = {500, 300, 200, 400, 300};
+        plot.curve();
+        plot.key(',', 0, 0);
+        // the cubic through the first four points
+        assertEquals(Neville.iterative(java.util.Arrays.copyOf(ts, 4), java.util.Arrays.copyOf(ys, 4), 500),
+                plot.curve()[500], 0);
+        plot.key('.', 0, 0);
+        assertEquals(Neville.iterative(ts, ys, 500), plot.curve()[500], 0, "the fifth point back");
+        plot.key('.', 350, 250);
+        assertEquals(250, plot.curve()[350], 0, "a sixth point, at the mouse, on the curve");
+        int computed = plot.curveComputations();
+        plot.key('i', 0, 0);
+        plot.curve();
+        assertEquals(computed + 1, plot.curveComputations(), "the other method draws the curve anew");
+        PlotState line = new PlotState(java.util.List.of(new PlotState.Constraint(100, 100),
+                new PlotState.Constraint(500, 300)), 2, -1, Method.RECURSIVE, java.util.Optional.empty());
+        assertEquals("", plot.restore(line));
+        assertEquals(200, plot.curve()[300], 0, "an opened file's line");
+    }
 }
