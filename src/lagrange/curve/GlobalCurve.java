@@ -23,9 +23,6 @@ final class GlobalCurve {
     private double[] ts = new double[0];
     private double[] xs = new double[0];
     private double[] ys = new double[0];
-    /** Neville's scratch arrays for x and y, one entry per distinct point. */
-    private double[] fx = new double[0];
-    private double[] fy = new double[0];
     private double[] at = new double[0];
     private double[] sampledX = new double[0];
     private double[] sampledY = new double[0];
@@ -59,10 +56,8 @@ final class GlobalCurve {
         }
         if (distinct > 0) {
             at[at.length - 1] = ts[distinct - 1];
-            if (!sampleBoth()) {
-                Neville.sample(Neville.Method.ITERATIVE, ts, xs, at, sampledX);
-                Neville.sample(Neville.Method.ITERATIVE, ts, ys, at, sampledY);
-            }
+            Neville.sample(Neville.Method.ITERATIVE, ts, xs, at, sampledX);
+            Neville.sample(Neville.Method.ITERATIVE, ts, ys, at, sampledY);
         }
         leaves = false;
         for (int s = 0; s < samples.length; s++) {
@@ -70,43 +65,6 @@ final class GlobalCurve {
             samples[s][1] = sampledY[s];
             leaves |= !area.contains(sampledX[s], sampledY[s], 0);
         }
-    }
-
-    /**
-     * Samples x and y at once by the lecture's one-array update ({@link Neville#iterative}'s, blend
-     * for blend, so bit for bit its values): the blend weight (t - t_i-j) / (t_i - t_i-j) is the
-     * same for both coordinates, so each division serves two blends, and the scratch arrays are
-     * reused. Returns false, leaving the answer to {@link Neville#sample}'s scaled fallback, where
-     * the doubles cannot answer (a span of t or a sample beyond the double range).
-     */
-    private boolean sampleBoth() {
-        int n = ts.length;
-        if (!Double.isFinite(ts[n - 1] - ts[0])) {
-            return false; // t grows along the curve: this is the whole span
-        }
-        for (int k = 0; k < at.length; k++) {
-            double t = at[k];
-            System.arraycopy(xs, 0, fx, 0, n);
-            System.arraycopy(ys, 0, fy, 0, n);
-            for (int j = 1; j < n; j++) {
-                for (int i = n - 1; i >= j; i--) {
-                    double w = (t - ts[i - j]) / (ts[i] - ts[i - j]);
-                    fx[i] = blend(fx[i - 1], fx[i], w);
-                    fy[i] = blend(fy[i - 1], fy[i], w);
-                }
-            }
-            if (!Double.isFinite(fx[n - 1]) || !Double.isFinite(fy[n - 1])) {
-                return false;
-            }
-            sampledX[k] = fx[n - 1];
-            sampledY[k] = fy[n - 1];
-        }
-        return true;
-    }
-
-    /** Neville's blend, (1 - s) a + s b from the nearer end, as {@link Neville} computes it. */
-    private static double blend(double a, double b, double s) {
-        return s <= 0.5 ? a + s * (b - a) : b - (1 - s) * (b - a);
     }
 
     private static int distinctCount(List<double[]> points) {
@@ -128,8 +86,6 @@ final class GlobalCurve {
         ts = new double[distinct];
         xs = new double[distinct];
         ys = new double[distinct];
-        fx = new double[distinct];
-        fy = new double[distinct];
         samplesPerEdge = distinct < 2 ? 1 : Math.max(MIN_SAMPLES_PER_EDGE, SAMPLES / (distinct - 1));
         // one sample per step of every edge and one at the end; no points give -1 * 1 + 1 = 0
         int count = (distinct - 1) * samplesPerEdge + 1;

@@ -111,7 +111,7 @@ class GlobalCurveTest {
 
     @Test
     void samplesAreNevillesBitForBitAtThirtyPoints() {
-        // x and y share each blend weight: the values must still be Neville.sample's exactly
+        // the samples are Neville.sample's, x and y each through the same t-values, exactly
         List<double[]> clicked = new ArrayList<>();
         for (int i = 0; i < 30; i++) {
             clicked.add(new double[] {20 + 19.5 * i, i % 2 == 0 ? 200 + i : 420 - 0.5 * i});
