@@ -6,6 +6,12 @@ package lagrange.curve;
  */
 public final class Polyline {
 
+    /**
+     * The smallest tolerance: distances are compared squared, and its square, 2^-1000, is still
+     * a normal double, so that no distance beyond it underflows to within it.
+     */
+    public static final double MIN_TOLERANCE = 0x1p-500;
+
     private Polyline() {
     }
 
@@ -17,16 +23,16 @@ public final class Polyline {
      * {@code maxRun} steps, which bounds the cost to O(m maxRun) for m points. Returns how many
      * indices were written.
      *
-     * @throws IllegalArgumentException if {@code kept} is shorter than {@code points}, or
-     *     keepEvery, tolerance or maxRun is not positive
+     * @throws IllegalArgumentException if {@code kept} is shorter than {@code points},
+     *     keepEvery or maxRun is not positive, or tolerance is below {@link #MIN_TOLERANCE} or NaN
      */
     public static int simplify(double[][] points, int keepEvery, double tolerance, int maxRun, int[] kept) {
         if (kept.length < points.length) {
             throw new IllegalArgumentException("room for " + kept.length + " indices, not for " + points.length);
         }
-        if (keepEvery < 1 || !(tolerance > 0) || maxRun < 1) {
-            throw new IllegalArgumentException("keepEvery " + keepEvery + ", tolerance " + tolerance
-                    + " and maxRun " + maxRun + " must be positive");
+        if (keepEvery < 1 || !(tolerance >= MIN_TOLERANCE) || maxRun < 1) {
+            throw new IllegalArgumentException("keepEvery " + keepEvery + " and maxRun " + maxRun
+                    + " must be positive, tolerance " + tolerance + " at least " + MIN_TOLERANCE);
         }
         if (points.length == 0) {
             return 0;
@@ -48,22 +54,29 @@ public final class Polyline {
         return count;
     }
 
-    /** Whether a point strictly between a and b lies farther than tolerance from the chord a-b. */
+    /**
+     * Whether a point strictly between a and b lies farther than tolerance from the chord a-b.
+     * Distances are compared squared, without Math.hypot: a drag simplifies every curve again,
+     * thousands of points a frame. A square that overflows (a coordinate beyond about 1e150, far
+     * off any window) counts as farther, so that vertex is kept.
+     */
     private static boolean strays(double[][] points, int a, int b, double tolerance) {
         double ax = points[a][0];
         double ay = points[a][1];
         double dx = points[b][0] - ax;
         double dy = points[b][1] - ay;
-        double length = Math.hypot(dx, dy);
+        double lengthSquared = dx * dx + dy * dy;
+        double toleranceSquared = tolerance * tolerance;
         for (int j = a + 1; j < b; j++) {
             double px = points[j][0] - ax;
             double py = points[j][1] - ay;
             // the distance to the segment: to the line between its ends, to the nearer end beyond them
-            double along = length == 0 ? 0 : (px * dx + py * dy) / length;
-            double distance = along <= 0 ? Math.hypot(px, py)
-                    : along >= length ? Math.hypot(px - dx, py - dy)
-                    : Math.abs(px * dy - py * dx) / length;
-            if (distance > tolerance) {
+            double along = px * dx + py * dy; // times the length
+            double cross = px * dy - py * dx;
+            double squared = along <= 0 ? px * px + py * py
+                    : along >= lengthSquared ? (px - dx) * (px - dx) + (py - dy) * (py - dy)
+                    : cross * cross / lengthSquared;
+            if (!(squared <= toleranceSquared)) { // NaN from an overflow: farther
                 return true;
             }
         }

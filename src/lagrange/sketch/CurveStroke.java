@@ -4,15 +4,22 @@ import lagrange.curve.Clipping;
 import lagrange.curve.Curves;
 import lagrange.curve.Polyline;
 import lagrange.curve.Scheme;
+import processing.core.PConstants;
 import processing.core.PGraphics;
 
 /**
  * Strokes one of the curve mode's curves through the vertices {@link Polyline#simplify} keeps
- * (Java2D's cost grows with the vertices it strokes, and at high levels most of them lie on a
- * straight chord to well within a pixel), clipped to the window (the global polynomial swings
- * far beyond it). While a point is held, the lecture's "local control" is shown: the curve as it
- * was at the press stays faded ({@link PressLayer} draws it once per press), and over it only
- * what moved since is stroked, in full colour, each frame.
+ * (at high levels most of them lie on a straight chord to well within a pixel), clipped to the
+ * drawing area between the header's bands (the global polynomial swings far beyond it). While a
+ * point is held, the lecture's "local control" is shown: the curve as it was at the press stays
+ * faded ({@link PressLayer} draws it once per press), and over it only what moved since is
+ * stroked, in full colour, each frame.
+ *
+ * <p>Each chord is drawn as a line of its own with square caps, not as one polyline with round
+ * joins: Java2D fills such a line as one antialiased parallelogram, where it strokes a polyline
+ * scanline by scanline, three times slower on the long steep chords of the global polynomial
+ * (1.5 ms a frame with 30 zigzag points). The caps of two chords overlap where a join would be,
+ * which at the small turns between kept vertices looks the same.
  */
 final class CurveStroke {
 
@@ -59,44 +66,26 @@ final class CurveStroke {
     }
 
     /**
-     * The kept vertices of {@code curve} in {@code strokeColour} as runs of shapes; with
-     * {@code moved} given, only the chords an end of which moved since the press.
+     * The chords between the kept vertices of {@code curve} in {@code strokeColour}; with
+     * {@code moved} given, only those an end of which moved since the press.
      */
     private void stroke(PGraphics g, double[][] curve, DrawnVertices drawn, Curves moved, int strokeColour) {
-        // a little beyond the window, so that no clipped end shows its cap
+        // a little into the bands, so that a clipped end's cap lies under them
         double margin = WEIGHT;
-        g.noFill();
+        double top = Header.TOP_BAND - margin;
+        double bottom = g.height - Header.BOTTOM_BAND + margin;
         g.stroke(strokeColour);
         g.strokeWeight(WEIGHT);
-        boolean open = false;
+        g.strokeCap(PConstants.PROJECT);
         for (int k = 1; k < drawn.count; k++) {
             double[] a = curve[drawn.kept[k - 1]];
             double[] b = curve[drawn.kept[k]];
             boolean changed = moved == null
                     || moved.moved(scheme, drawn.kept[k - 1]) || moved.moved(scheme, drawn.kept[k]);
-            boolean visible = changed && Clipping.segment(a[0], a[1], b[0], b[1],
-                    -margin, -margin, g.width + margin, g.height + margin, clipped);
-            boolean continues = visible && open && clipped[0] == a[0] && clipped[1] == a[1];
-            if (open && !continues) {
-                g.endShape();
-                open = false;
-            }
-            if (!visible) {
-                continue;
-            }
-            if (!open) {
-                g.beginShape();
-                g.vertex((float) clipped[0], (float) clipped[1]);
-                open = true;
-            }
-            g.vertex((float) clipped[2], (float) clipped[3]);
-            if (clipped[2] != b[0] || clipped[3] != b[1]) {
-                g.endShape(); // it leaves the window here
-                open = false;
+            if (changed && Clipping.segment(a[0], a[1], b[0], b[1], -margin, top, g.width + margin, bottom, clipped)) {
+                g.line((float) clipped[0], (float) clipped[1], (float) clipped[2], (float) clipped[3]);
             }
         }
-        if (open) {
-            g.endShape();
-        }
+        g.strokeCap(PConstants.ROUND); // Processing's default, which the other drawings expect
     }
 }

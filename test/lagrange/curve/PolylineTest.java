@@ -132,6 +132,26 @@ class PolylineTest {
         int[] kept = new int[4];
         assertEquals(4, Polyline.simplify(line(4), 1, TOLERANCE, 100, kept), "keepEvery 1 keeps every point");
         assertEquals(4, Polyline.simplify(line(4), 100, TOLERANCE, 1, kept), "maxRun 1 keeps every point");
-        assertEquals(0, Polyline.simplify(new double[0][], 1, Double.MIN_VALUE, 1, kept), "any positive tolerance");
+        assertEquals(0, Polyline.simplify(new double[0][], 1, Polyline.MIN_TOLERANCE, 1, kept), "the smallest tolerance");
+    }
+
+    @Test
+    void aToleranceWhoseSquareWouldUnderflowIsRefused() {
+        int[] kept = new int[3];
+        double[][] points = {{0, 0}, {1, 0x1p-499}, {2, 0}};
+        assertThrows(IllegalArgumentException.class,
+                () -> Polyline.simplify(points, 100, Math.nextDown(Polyline.MIN_TOLERANCE), 100, kept));
+        // 2^-499 beside the chord: farther than the smallest tolerance, 2^-500, within 2^-498
+        assertEquals(3, Polyline.simplify(points, 100, Polyline.MIN_TOLERANCE, 100, kept));
+        assertEquals(2, Polyline.simplify(points, 100, 0x1p-498, 100, kept));
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @CsvSource({"'beside the chord', 1e200, 1e-10", "'behind the start', -1e200, 0", "'beyond the end', 3e200, 0"})
+    void aVertexWhoseSquaredDistanceOverflowsIsKept(String where, double x, double y) {
+        // the global polynomial swings this far off the window: what is kept there is never seen
+        double[][] points = {{0, 0}, {x, y * 1e200}, {2e200, 0}};
+        int[] kept = new int[3];
+        assertEquals(3, Polyline.simplify(points, 100, TOLERANCE, 100, kept), where);
     }
 }

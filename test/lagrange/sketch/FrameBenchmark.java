@@ -48,7 +48,11 @@ public class FrameBenchmark {
     private double[] pyramidPress;
     private SubdivisionCurveView curveView;
     private AnimationView animationView;
-    /** Where the mouse pressed in each mode; dragging, it goes one pixel down and back. */
+    /**
+     * Where the mouse pressed in each mode; dragging, it goes one and two pixels down in turn:
+     * every frame moves the point, and never back to where it was pressed, where the curve mode
+     * would find nothing moved since the press and stroke nothing over its press-time layer.
+     */
     private double[] plotPress;
     private double[] curvePress;
     private double[] animationPress;
@@ -133,7 +137,7 @@ public class FrameBenchmark {
 
     private PGraphicsJava2D frame(View view, double[] press, int index) {
         dragStep = 1 - dragStep;
-        view.mode().drag(press[0], press[1] + dragStep);
+        view.mode().drag(press[0], press[1] + 1 + dragStep);
         view.mode().advance(1.0 / 60);
         g.beginDraw();
         g.background(255);

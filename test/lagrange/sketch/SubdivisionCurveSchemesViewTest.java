@@ -38,7 +38,7 @@ class SubdivisionCurveSchemesViewTest {
         for (int k = 1; k < points.length; k += 3) {
             int x = (int) Math.round(points[k][0]);
             int y = (int) Math.round(points[k][1]);
-            if (x < 0 || y < 0 || x >= Sketch.SIZE || y >= Sketch.SIZE || nearADisk(x, y) || inLegend(x, y)
+            if (x < 0 || !inDrawingArea(y) || x >= Sketch.SIZE || nearADisk(x, y) || inLegend(x, y)
                     || nearAnother(curves, scheme, points[k])) {
                 continue;
             }
@@ -48,6 +48,11 @@ class SubdivisionCurveSchemesViewTest {
             }
         }
         return new int[] {seen, checked};
+    }
+
+    /** Between the header's bands, with a stroke's width to spare: where the curves are drawn. */
+    private static boolean inDrawingArea(int y) {
+        return y >= Header.TOP_BAND + CurveStroke.WEIGHT && y < Sketch.SIZE - Header.BOTTOM_BAND - CurveStroke.WEIGHT;
     }
 
     private static boolean nearADisk(int x, int y) {
@@ -86,6 +91,24 @@ class SubdivisionCurveSchemesViewTest {
             assertTrue(seen[1] > 10, scheme + ": enough points apart from the others to check: " + seen[1]);
             assertEquals(seen[1], seen[0], scheme + " in its colour");
         }
+    }
+
+    @Test
+    void theCurvesAreClippedToTheDrawingAreaBetweenTheHeadersBands() {
+        // six points give a global polynomial that swings up under the top band
+        SubdivisionCurve curve = curveThrough(CLICKS, "g");
+        assertTrue(java.util.Arrays.stream(curve.curves().points(Scheme.GLOBAL)).anyMatch(p -> p[1] < Header.TOP_BAND / 2),
+                "the global polynomial goes under the top band");
+        PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
+        // the clip reaches a stroke's width into each band, and the stroke half its width beyond that
+        int reach = (int) (2 * CurveStroke.WEIGHT);
+        int inTopBand = colourInRows(g, 0, Header.TOP_BAND - reach, SubdivisionCurveView.GLOBAL_COLOUR);
+        int inBottomBand = colourInRows(g, Sketch.SIZE - Header.BOTTOM_BAND + reach, Sketch.SIZE,
+                SubdivisionCurveView.GLOBAL_COLOUR);
+        assertEquals(0, inTopBand, "nothing under the top band");
+        assertEquals(0, inBottomBand, "nothing under the bottom band");
+        int[] seen = pointsInColour(g, curve.curves(), Scheme.GLOBAL, SubdivisionCurveView.GLOBAL_COLOUR);
+        assertTrue(seen[0] > 10, "but drawn between them: " + seen[0]);
     }
 
     @Test
@@ -137,6 +160,18 @@ class SubdivisionCurveSchemesViewTest {
         PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
         int y = CurveLegend.TOP + CurveLegend.LINE / 2 + 3;
         assertEquals(0, colourInRow(g, y, 0, Sketch.SIZE, SubdivisionCurveView.CURVE_COLOUR));
+    }
+
+    private static int colourInRows(PGraphics g, int fromY, int toY, int colour) {
+        int count = 0;
+        for (int y = fromY; y < toY; y++) {
+            for (int x = 0; x < Sketch.SIZE; x++) {
+                if (Pixels.close(Offscreen.pixel(g, x, y), colour, Pixels.LOSSLESS_TOLERANCE)) {
+                    count++;
+                }
+            }
+        }
+        return count;
     }
 
     private static int colourInRow(PGraphics g, int y, int from, int to, int colour) {
