@@ -3,6 +3,7 @@ package lagrange.curve;
 import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
+import java.util.function.UnaryOperator;
 import lagrange.Subdivision;
 import lagrange.mode.Area;
 
@@ -19,6 +20,11 @@ public final class Curves {
     private final CurveSettings settings;
     private final GlobalCurve global = new GlobalCurve();
     private final Map<Scheme, double[][]> computed = new EnumMap<>(Scheme.class);
+    /**
+     * For a computed subdivision curve that one dragged point has made out of date, that
+     * point's index: only the part of the curve near it needs refining again.
+     */
+    private final Map<Scheme, Integer> movedPoint = new EnumMap<>(Scheme.class);
     private final Map<Scheme, Integer> versions = new EnumMap<>(Scheme.class);
     private final Map<Scheme, MovedParts> moved = new EnumMap<>(Scheme.class);
     private int levels;
@@ -26,6 +32,8 @@ public final class Curves {
     private boolean globalWasOutside;
     /** How often a curve was computed: tests check that a frame without an edit costs nothing. */
     int computations;
+    /** How many points the subdivisions have made: tests check that a drag refines only near the point. */
+    int refinedPoints;
 
     Curves(List<double[]> points, Area area, CurveSettings settings, int levels) {
         this.points = points;
@@ -47,7 +55,7 @@ public final class Curves {
         switch (key) {
             case 'u', 'U' -> {
                 settings.nextParametrization();
-                computed.remove(Scheme.LECTURE);
+                forget(Scheme.LECTURE);
             }
             case 'j', 'J' -> settings.toggle(Scheme.J_SPLINE);
             case 'g', 'G' -> {
@@ -59,7 +67,7 @@ public final class Curves {
                     return "s stays between " + CurveSettings.format(CurveSettings.MIN_S)
                             + " and " + CurveSettings.format(CurveSettings.MAX_S);
                 }
-                computed.remove(Scheme.J_SPLINE);
+                forget(Scheme.J_SPLINE);
                 if (!settings.shows(Scheme.J_SPLINE)) {
                     return "s = " + CurveSettings.format(settings.s()) + ": press j to show the J-spline";
                 }
@@ -70,15 +78,36 @@ public final class Curves {
         return "";
     }
 
-    /** A point moved, came or went: every curve is out of date. */
+    /** Points came or went, or the settings changed: every curve is out of date, all of it. */
     void pointsChanged() {
         computed.clear();
+        movedPoint.clear();
+    }
+
+    /**
+     * Point i moved: the global polynomial is out of date everywhere, a subdivision curve only
+     * near it, unless another point has moved since that curve was computed.
+     */
+    void pointMoved(int i) {
+        forget(Scheme.GLOBAL);
+        for (Scheme scheme : new Scheme[] {Scheme.LECTURE, Scheme.J_SPLINE}) {
+            if (computed.containsKey(scheme) && movedPoint.getOrDefault(scheme, i) == i) {
+                movedPoint.put(scheme, i);
+            } else {
+                forget(scheme);
+            }
+        }
     }
 
     void levelsChanged(int levels) {
         this.levels = levels;
-        computed.remove(Scheme.LECTURE);
-        computed.remove(Scheme.J_SPLINE);
+        forget(Scheme.LECTURE);
+        forget(Scheme.J_SPLINE);
+    }
+
+    private void forget(Scheme scheme) {
+        computed.remove(scheme);
+        movedPoint.remove(scheme);
     }
 
     /**
@@ -88,9 +117,12 @@ public final class Curves {
      */
     public double[][] points(Scheme scheme) {
         double[][] curve = computed.get(scheme);
-        if (curve == null) {
-            curve = compute(scheme);
-            computed.put(scheme, curve);
+        Integer dragged = movedPoint.remove(scheme);
+        if (curve == null || dragged != null) {
+            if (curve == null || !LocalRefinement.update(curve, points, dragged, levels, refinement(scheme))) {
+                curve = compute(scheme);
+                computed.put(scheme, curve);
+            }
             versions.merge(scheme, 1, Integer::sum);
             computations++;
             MovedParts parts = moved.get(scheme);
@@ -102,14 +134,21 @@ public final class Curves {
     }
 
     private double[][] compute(Scheme scheme) {
-        double[][] clicked = points.toArray(double[][]::new);
-        return switch (scheme) {
-            case LECTURE -> Subdivision.refine(clicked, levels, settings.parametrization());
-            case J_SPLINE -> Subdivision.jSpline(clicked, levels, settings.s());
-            case GLOBAL -> {
-                global.compute(points, area);
-                yield global.samples();
-            }
+        if (scheme == Scheme.GLOBAL) {
+            global.compute(points, area);
+            return global.samples();
+        }
+        return refinement(scheme).apply(points.toArray(double[][]::new));
+    }
+
+    /** The subdivision of {@code scheme} with the current level and settings, counting the points it makes. */
+    private UnaryOperator<double[][]> refinement(Scheme scheme) {
+        return clicked -> {
+            double[][] curve = scheme == Scheme.LECTURE
+                    ? Subdivision.refine(clicked, levels, settings.parametrization())
+                    : Subdivision.jSpline(clicked, levels, settings.s());
+            refinedPoints += curve.length;
+            return curve;
         };
     }
 

@@ -112,7 +112,7 @@ public final class SubdivisionCurve implements Mode {
             double[] p = points.get(grab.index());
             p[0] = area.clampX(grab.x(x)); // the point never leaves the area
             p[1] = area.clampY(grab.y(y));
-            curves.pointsChanged();
+            curves.pointMoved(grab.index());
         }
     }
 

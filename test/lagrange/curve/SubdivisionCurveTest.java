@@ -169,6 +169,32 @@ class SubdivisionCurveTest {
     }
 
     @Test
+    void aDragRefinesOnlyThePartOfEachCurveNearThePoint() {
+        for (int i = 0; i < 30; i++) {
+            click(20 + 19 * i, i % 2 == 0 ? 150 : 500);
+        }
+        curve.key('R', 0, 0);
+        curve.key('j', 0, 0);
+        curve.refined();
+        curve.curves().points(Scheme.J_SPLINE);
+        int spacing = 1 << curve.levels();
+        curve.press(curve.x(15), curve.y(15));
+        int before = curve.curves().refinedPoints;
+        curve.drag(curve.x(15), curve.y(15) + 40);
+        curve.refined();
+        curve.curves().points(Scheme.J_SPLINE);
+        int part = 2 * (LocalRefinement.REACH + LocalRefinement.MARGIN) * spacing + 1;
+        assertEquals(before + 2 * part, curve.curves().refinedPoints, "points 10 to 20 of each curve, not all 30");
+        curve.release();
+        curve.press(curve.x(3), curve.y(3));
+        curve.drag(curve.x(3), curve.y(3) + 40);
+        curve.key('u', 0, 0); // other t-values: all of the lecture's curve is new
+        before = curve.curves().refinedPoints;
+        curve.refined();
+        assertEquals(before + 29 * spacing + 1, curve.curves().refinedPoints, "the whole curve");
+    }
+
+    @Test
     void aPressOnStackedPointsGrabsTheOneDrawnOnTop() {
         click(100, 100);
         click(300, 300);

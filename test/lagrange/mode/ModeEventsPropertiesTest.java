@@ -4,10 +4,12 @@ import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.function.Consumer;
 import lagrange.Subdivision;
 import lagrange.animation.AnimationModel;
+import lagrange.curve.Scheme;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.plot.FunctionPlot;
 import net.jqwik.api.Arbitraries;
@@ -41,7 +43,7 @@ class ModeEventsPropertiesTest {
     /** Every key some mode knows, and one none does. */
     private static final Arbitrary<Character> KEYS = Arbitraries.of(
             '0', '1', '2', '3', '4', '5', '9', 'r', 'i', 'R', 's', 'S', ',', '.', ' ', '\b', (char) 127,
-            '+', '=', '-', 'c', 'a', 'A', '[', ']', 'g', 'x');
+            '+', '=', '-', 'c', 'a', 'A', '[', ']', 'g', 'j', 'u', 'x');
 
     @Provide
     Arbitrary<List<Event>> gestures() {
@@ -101,14 +103,28 @@ class ModeEventsPropertiesTest {
                 new Event(1, 300, 100, ' ')), ModeEventsPropertiesTest::drawablePlot);
     }
 
+    /**
+     * Finite, and, though a drag refines only near the dragged point, to the bit the refinement
+     * of all the points as they are now; the J-spline too, when shown.
+     */
     @Property(tries = 1000)
-    void theSubdivisionCurveIsAlwaysFinite(@ForAll("gestures") List<Event> events) {
+    void theSubdivisionCurveIsAlwaysFiniteAndTheWholeRefinement(@ForAll("gestures") List<Event> events) {
         check(new SubdivisionCurve(600, 600), events, mode -> {
             SubdivisionCurve curve = (SubdivisionCurve) mode;
             for (double[] p : curve.refined()) {
                 assertTrue(Double.isFinite(p[0]) && Double.isFinite(p[1]));
             }
             assertTrue(curve.levels() >= 0 && curve.levels() <= Subdivision.MAX_LEVELS);
+            double[][] clicked = new double[curve.size()][];
+            for (int i = 0; i < clicked.length; i++) {
+                clicked[i] = new double[] {curve.x(i), curve.y(i)};
+            }
+            assertTrue(Arrays.deepEquals(Subdivision.refine(clicked, curve.levels(), curve.settings().parametrization()),
+                    curve.refined()), "the lecture's curve");
+            if (curve.settings().shows(Scheme.J_SPLINE)) {
+                assertTrue(Arrays.deepEquals(Subdivision.jSpline(clicked, curve.levels(), curve.settings().s()),
+                        curve.curves().points(Scheme.J_SPLINE)), "the J-spline");
+            }
         });
     }
 
