@@ -199,6 +199,11 @@ public final class SubdivisionCurve implements Mode {
         return points.size();
     }
 
+    /** The point the mouse holds, or -1: while it is held, no other point moves. */
+    public int held() {
+        return grab.index();
+    }
+
     public double x(int i) {
         return points.get(i)[0];
     }

@@ -3,16 +3,18 @@ package lagrange.sketch;
 import java.awt.image.BufferedImage;
 import java.util.Arrays;
 import java.util.Map;
+import java.util.function.Consumer;
 import lagrange.curve.Curves;
 import lagrange.curve.Scheme;
 import processing.awt.PGraphicsJava2D;
 import processing.core.PGraphics;
 
 /**
- * The curves as they were when the held point was pressed, faded, drawn once per press into an
- * offscreen image and copied onto the window each frame: stroking thick antialiased curves is
- * what a frame of the curve mode costs, and while a point is dragged the subdivision curves move
- * only near it, so that each frame strokes only what moved. The layer is opaque, filled with
+ * The curves as they were when the held point was pressed, faded, and what stays still while it
+ * is held (the control polygon's edges away from it), drawn once per press into an offscreen
+ * image and copied onto the window each frame: stroking long antialiased lines is what a frame
+ * of the curve mode costs, and while a point is dragged the subdivision curves move only near
+ * it, so that each frame strokes only what moved. The layer is opaque, filled with
  * the frame's background, so that copying it is a blit: it is drawn first, under everything.
  */
 final class PressLayer {
@@ -26,10 +28,13 @@ final class PressLayer {
 
     /**
      * Draws, back to front in {@code order}, the press-time curve of each scheme whose moved
-     * parts are being compared; the layer is drawn again only after another press, another set
-     * of compared schemes or another window size.
+     * parts are being compared, and over them what {@code still} draws, which must not change
+     * while the point is held; the layer is drawn again only after another press, another set
+     * of compared schemes or another window size. Returns whether it drew the layer: false
+     * while no point is held.
      */
-    void draw(PGraphics g, Curves curves, Scheme[] order, Map<Scheme, CurveStroke> strokes) {
+    boolean draw(PGraphics g, Curves curves, Scheme[] order, Map<Scheme, CurveStroke> strokes,
+            Consumer<PGraphics> still) {
         boolean any = false;
         for (Scheme scheme : order) {
             boolean comparing = curves.comparing(scheme);
@@ -37,13 +42,14 @@ final class PressLayer {
             any |= comparing;
         }
         if (!any) {
-            return;
+            return false;
         }
         if (layer == null || layer.width != g.width || layer.height != g.height
                 || !Arrays.equals(shownPresses, wantedPresses)) {
-            redraw(g, curves, order, strokes);
+            redraw(g, curves, order, strokes, still);
         }
         copy(g);
+        return true;
     }
 
     /**
@@ -59,7 +65,8 @@ final class PressLayer {
         }
     }
 
-    private void redraw(PGraphics g, Curves curves, Scheme[] order, Map<Scheme, CurveStroke> strokes) {
+    private void redraw(PGraphics g, Curves curves, Scheme[] order, Map<Scheme, CurveStroke> strokes,
+            Consumer<PGraphics> still) {
         if (layer == null || layer.width != g.width || layer.height != g.height) {
             layer = new PGraphicsJava2D();
             layer.setParent(g.parent);
@@ -74,6 +81,7 @@ final class PressLayer {
                 strokes.get(scheme).drawAtPress(layer, curves);
             }
         }
+        still.accept(layer);
         layer.endDraw();
         opaque = null;
         if (layer.image instanceof BufferedImage image && layer.pixelDensity == 1) {

@@ -2,6 +2,7 @@ package lagrange.sketch;
 
 import java.util.EnumMap;
 import java.util.Map;
+import java.util.function.IntPredicate;
 import lagrange.files.SnapshotReader;
 import lagrange.Subdivision;
 import lagrange.curve.CurveSettings;
@@ -57,9 +58,12 @@ final class SubdivisionCurveView implements View {
     @Override
     public void draw(PGraphics g) {
         Curves curves = curve.curves();
-        // first: while a point is held the layer is opaque and covers the background
-        pressLayer.draw(g, curves, DRAWING_ORDER, strokes);
-        drawControlPolygon(g);
+        int held = curve.held();
+        // first: while a point is held the layer is opaque and covers the background; it has
+        // the polygon's edges that stay, as they are at the press
+        boolean layered = pressLayer.draw(g, curves, DRAWING_ORDER, strokes,
+                layer -> drawControlPolygon(layer, edge -> edge != held - 1 && edge != held));
+        drawControlPolygon(g, layered ? edge -> edge == held - 1 || edge == held : edge -> true);
 
         for (Scheme scheme : DRAWING_ORDER) {
             if (curve.settings().shows(scheme)) {
@@ -77,17 +81,19 @@ final class SubdivisionCurveView implements View {
     }
 
     /**
-     * The thin grey polygon through the clicked points, edge by edge with butt caps: Java2D
-     * fills such a line as one antialiased parallelogram, about four times faster than it
-     * strokes a polyline with round joins (1.5 ms a frame for 30 zigzag points), and each
-     * corner it leaves unjoined lies under a point's disk.
+     * The thin grey polygon's edges that {@code drawn} chooses (edge i from point i to i + 1),
+     * each with butt caps: Java2D fills such a line as one antialiased parallelogram, about four
+     * times faster than it strokes a polyline with round joins (1.5 ms a frame for 30 zigzag
+     * points), and each corner it leaves unjoined lies under a point's disk.
      */
-    private void drawControlPolygon(PGraphics g) {
+    private void drawControlPolygon(PGraphics g, IntPredicate drawn) {
         g.stroke(POLYGON_COLOUR);
         g.strokeWeight(1);
         g.strokeCap(PConstants.SQUARE);
-        for (int i = 1; i < curve.size(); i++) {
-            g.line((float) curve.x(i - 1), (float) curve.y(i - 1), (float) curve.x(i), (float) curve.y(i));
+        for (int i = 0; i + 1 < curve.size(); i++) {
+            if (drawn.test(i)) {
+                g.line((float) curve.x(i), (float) curve.y(i), (float) curve.x(i + 1), (float) curve.y(i + 1));
+            }
         }
         g.strokeCap(PConstants.ROUND);
     }

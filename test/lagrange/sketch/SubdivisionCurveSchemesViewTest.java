@@ -237,6 +237,67 @@ class SubdivisionCurveSchemesViewTest {
                 SubdivisionCurveView.CURVE_COLOUR), "beside point 2, dragged now, in full colour");
     }
 
+    @Test
+    void whileAPointIsHeldItsPolygonEdgesFollowItAndTheOthersStay() {
+        int[][] zigzag = new int[12][];
+        for (int i = 0; i < zigzag.length; i++) {
+            zigzag[i] = new int[] {40 + 46 * i, i % 2 == 0 ? 250 : 400};
+        }
+        SubdivisionCurve curve = curveThrough(zigzag, "");
+        SubdivisionCurveView view = new SubdivisionCurveView(curve, Offscreen.FONTS);
+        curve.press(zigzag[6][0], zigzag[6][1]);
+        Offscreen.render(view); // the frame of the press draws the layer, with what stays while the point is held
+        curve.drag(zigzag[6][0] + 20, zigzag[6][1] - 100);
+        PGraphics g = Offscreen.render(view);
+        double[][] now = clicked(curve);
+        double[][] before = java.util.Arrays.stream(zigzag).map(c -> new double[] {c[0], c[1]}).toArray(double[][]::new);
+        double[][][] curves = {curve.refined(), curve.curves().atPress(Scheme.LECTURE)};
+        for (int edge : new int[] {5, 6}) {
+            double[] p = offTheCurves(now[edge], now[edge + 1], curves, 4);
+            assertTrue(Offscreen.near(g, (int) Math.round(p[0]), (int) Math.round(p[1]), 1, SubdivisionCurveView.POLYGON_COLOUR),
+                    "edge " + edge + " of the held point, where it is now");
+            // away from the curves and from the polygon as it is now, which shares an end with it
+            double[] old = offTheCurves(before[edge], before[edge + 1], new double[][][] {curves[0], curves[1], now}, 2);
+            assertFalse(Offscreen.near(g, (int) Math.round(old[0]), (int) Math.round(old[1]), 1,
+                    SubdivisionCurveView.POLYGON_COLOUR), "edge " + edge + " is not left where it was");
+        }
+        for (int edge : new int[] {0, 1, 9, 10}) {
+            double[] p = offTheCurves(now[edge], now[edge + 1], curves, 4);
+            // the ones between lie along the curves, too near them to tell the grey
+            assertTrue(Offscreen.near(g, (int) Math.round(p[0]), (int) Math.round(p[1]), 1, SubdivisionCurveView.POLYGON_COLOUR),
+                    "edge " + edge + ", away from the held point");
+        }
+    }
+
+    private static double[][] clicked(SubdivisionCurve curve) {
+        double[][] points = new double[curve.size()][];
+        for (int i = 0; i < points.length; i++) {
+            points[i] = new double[] {curve.x(i), curve.y(i)};
+        }
+        return points;
+    }
+
+    /** The place on the segment a-b, away from its ends' disks, farthest from the given curves, at least {@code apart}. */
+    private static double[] offTheCurves(double[] a, double[] b, double[][][] curves, double apart) {
+        double[] best = null;
+        double bestDistance = -1;
+        for (double f = 0.2; f <= 0.8; f += 0.02) {
+            double[] p = {a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])};
+            double distance = Double.POSITIVE_INFINITY;
+            for (double[][] drawn : curves) {
+                for (int k = 1; k < drawn.length; k++) {
+                    distance = Math.min(distance, toSegment(p, drawn[k - 1], drawn[k]));
+                }
+            }
+            if (distance > bestDistance) {
+                bestDistance = distance;
+                best = p;
+            }
+        }
+        assertTrue(bestDistance >= apart, "a place on the polygon off the curves: " + bestDistance);
+        return best;
+    }
+
     /** The opaque colour a translucent one gives drawn once on white. */
     private static int onWhite(int argb) {
         double alpha = (argb >>> 24) / 255.0;
