@@ -10,10 +10,13 @@ import lagrange.mode.Area;
 /**
  * The curves through the clicked points, each computed again only when what it depends on has
  * changed (the points, the level, the t-values, s) and only when it is asked for, so that a frame
- * without an edit costs nothing; and, while a point is held, which part of each curve has moved
- * since the press.
+ * without an edit costs nothing, and a drag refines a subdivision curve again only near the
+ * dragged point ({@link LocalRefinement}); and, while a point is held, which part of each curve
+ * has moved since the press.
  */
 public final class Curves {
+
+    private static final Scheme[] SUBDIVISIONS = {Scheme.LECTURE, Scheme.J_SPLINE};
 
     private final List<double[]> points;
     private final Area area;
@@ -90,7 +93,7 @@ public final class Curves {
      */
     void pointMoved(int i) {
         forget(Scheme.GLOBAL);
-        for (Scheme scheme : new Scheme[] {Scheme.LECTURE, Scheme.J_SPLINE}) {
+        for (Scheme scheme : SUBDIVISIONS) {
             if (computed.containsKey(scheme) && movedPoint.getOrDefault(scheme, i) == i) {
                 movedPoint.put(scheme, i);
             } else {

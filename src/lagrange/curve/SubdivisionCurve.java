@@ -64,16 +64,16 @@ public final class SubdivisionCurve implements Mode {
                 return "point " + i + " at (" + p.x() + ", " + p.y() + ") is far off the window";
             }
         }
-        edit(() -> {
-            points.clear();
-            state.points().forEach(p -> points.add(new double[] {area.clampX(p.x()), area.clampY(p.y())}));
-        });
         levels = state.levels();
         curves.levelsChanged(levels);
         settings.restore(Subdivision.Parametrization.valueOf(state.parametrization().toUpperCase(Locale.ROOT)),
                 state.jSpline().map(CurveState.JSpline::s).orElse(settings.s()),
                 state.jSpline().map(CurveState.JSpline::shown).orElse(settings.shows(Scheme.J_SPLINE)), state.global());
-        curves.pointsChanged(); // the settings changed: every curve is out of date
+        // last: an edit makes every curve out of date, for the new settings as for the new points
+        edit(() -> {
+            points.clear();
+            state.points().forEach(p -> points.add(new double[] {area.clampX(p.x()), area.clampY(p.y())}));
+        });
         notice = "";
         return "";
     }

@@ -90,6 +90,9 @@ class PolylineTest {
     @CsvSource({
         // a point behind the chord's start, on its line: 5 from the segment, 0 from the line
         "'behind the start', -5, 0, 1",
+        // behind the start and off its line: 0.28 from the start, though within 0.25 of the line and along it
+        "'behind the start, off the line', -0.2, 0.2, 1",
+        "'beyond the end, off the line', 10.2, 0.2, 1",
         // beyond the chord's end, on its line
         "'beyond the end', 15, 0, 1",
         // just behind the start or beyond the end: within the tolerance of that end

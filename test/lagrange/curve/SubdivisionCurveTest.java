@@ -195,6 +195,28 @@ class SubdivisionCurveTest {
     }
 
     @Test
+    void aCurveNotComputedWhileTwoPointsWereDraggedIsComputedWhole() {
+        for (int i = 0; i < 16; i++) {
+            click(20 + 37 * i, i % 2 == 0 ? 150 : 500);
+        }
+        curve.key('j', 0, 0);
+        curve.curves().points(Scheme.J_SPLINE);
+        curve.key('j', 0, 0); // hidden: drags no longer bring it up to date
+        for (int dragged : new int[] {3, 12}) {
+            curve.press(curve.x(dragged), curve.y(dragged));
+            curve.drag(curve.x(dragged) + 15, curve.y(dragged) - 30);
+            curve.release();
+        }
+        curve.key('j', 0, 0);
+        double[][] clicked = new double[curve.size()][];
+        for (int i = 0; i < clicked.length; i++) {
+            clicked[i] = new double[] {curve.x(i), curve.y(i)};
+        }
+        assertTrue(java.util.Arrays.deepEquals(Subdivision.jSpline(clicked, curve.levels(), curve.settings().s()),
+                curve.curves().points(Scheme.J_SPLINE)), "both points' parts are new");
+    }
+
+    @Test
     void aPressOnStackedPointsGrabsTheOneDrawnOnTop() {
         click(100, 100);
         click(300, 300);
