@@ -7,6 +7,7 @@ import lagrange.mode.Mode;
 import lagrange.plot.FunctionPlot;
 import lagrange.plot.ProbeValues;
 import lagrange.plot.Pyramid;
+import processing.core.PConstants;
 import processing.core.PGraphics;
 import processing.data.JSONArray;
 import processing.data.JSONObject;
@@ -83,26 +84,27 @@ final class FunctionPlotView implements View {
     }
 
     /**
-     * The samples at columns 0, 1, 2, ... as one open polyline; stroke and weight must be set.
+     * The samples at columns 0, 1, 2, ... as an open polyline; stroke and weight must be set.
      * Java2D's cost grows with the vertices it strokes, and most columns of a smooth curve lie
      * on a straight chord to well within a pixel: a vertex is kept only where the samples left
      * out would stray more than {@link #TOLERANCE} from the chord drawn instead (the way
      * {@code Polyline.simplify} thins Part B's curve), found as it is drawn, with nothing allocated.
+     * Each chord is a line of its own with square caps, as {@link CurveStroke} draws Part B's
+     * curves: Java2D fills it as one antialiased parallelogram, faster than it strokes a
+     * polyline, most of all on the steep chords of a polynomial that swings off the plot.
      */
     static void polyline(PGraphics g, double[] samples) {
-        g.noFill();
-        g.beginShape();
+        g.strokeCap(PConstants.PROJECT);
         int last = samples.length - 1;
         int anchor = 0;
-        g.vertex(0, onCanvas(samples[0], g.height));
         for (int k = 2; k <= last; k++) {
             if (k - anchor > MAX_RUN || strays(samples, anchor, k, g.height)) {
+                g.line(anchor, onCanvas(samples[anchor], g.height), k - 1, onCanvas(samples[k - 1], g.height));
                 anchor = k - 1;
-                g.vertex(anchor, onCanvas(samples[anchor], g.height));
             }
         }
-        g.vertex(last, onCanvas(samples[last], g.height));
-        g.endShape();
+        g.line(anchor, onCanvas(samples[anchor], g.height), last, onCanvas(samples[last], g.height));
+        g.strokeCap(PConstants.ROUND);
     }
 
     /** Whether a sample strictly between columns a and b lies farther than TOLERANCE from the chord a-b. */
