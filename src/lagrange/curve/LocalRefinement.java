@@ -14,7 +14,8 @@ import java.util.function.UnaryOperator;
  *       i + REACH (1.5 + 0.75 + ... edges: less than 3);
  *   <li>a refinement of only some of the points takes their first and last as the curve's
  *       ends, which disturbs the curve less than {@link #MARGIN} edges inward (half an edge in
- *       the first round, 1.5 times the new spacing in each next: less than 2).
+ *       the first round, 1.5 times the round's spacing in each next: 0.5 + 0.75 + ... is less
+ *       than 2).
  * </ul>
  *
  * So refining points i - 5 to i + 5 gives the curve from i - 3 to i + 3 to the bit, with the

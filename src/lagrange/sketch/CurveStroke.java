@@ -15,11 +15,12 @@ import processing.core.PGraphics;
  * faded ({@link PressLayer} draws it once per press), and over it only what moved since is
  * stroked, in full colour, each frame.
  *
- * <p>Each chord is drawn as a line of its own with square caps, not as one polyline with round
- * joins: Java2D fills such a line as one antialiased parallelogram, where it strokes a polyline
- * scanline by scanline, three times slower on the long steep chords of the global polynomial
- * (1.5 ms a frame with 30 zigzag points). The caps of two chords overlap where a join would be,
- * which at the small turns between kept vertices looks the same.
+ * <p>Each chord is drawn as a line of its own with square caps, not as one polyline: Java2D
+ * fills such a line as one antialiased parallelogram, where it strokes a polyline scanline by
+ * scanline, three times slower on the long steep chords of the global polynomial (1.5 ms a frame
+ * with 30 zigzag points). The caps of two chords overlap where a join would be: at the small
+ * turns between kept vertices that looks the same, and at a sharp turn it ends within a pixel
+ * or two of the vertex, where the polyline's mitred join grew a spike.
  */
 final class CurveStroke {
 

@@ -83,7 +83,7 @@ final class SubdivisionCurveView implements View {
     /**
      * The thin grey polygon's edges that {@code drawn} chooses (edge i from point i to i + 1),
      * each with butt caps: Java2D fills such a line as one antialiased parallelogram, about four
-     * times faster than it strokes a polyline with round joins (1.5 ms a frame for 30 zigzag
+     * times faster than it strokes the polygon as one polyline (1.5 ms a frame for 30 zigzag
      * points), and each corner it leaves unjoined lies under a point's disk.
      */
     private void drawControlPolygon(PGraphics g, IntPredicate drawn) {
