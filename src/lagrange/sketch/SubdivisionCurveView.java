@@ -106,7 +106,9 @@ final class SubdivisionCurveView implements View {
         String merged = distinct < curve.size() ? " (" + (curve.size() - distinct) + " on its neighbour, merged)" : "";
         CurveSettings settings = curve.settings();
         String swing = settings.shows(Scheme.GLOBAL) && curve.curves().globalLeaves() ? "   global swings out" : "";
-        return "subdivision level: " + curve.levels() + " of " + Subdivision.MAX_LEVELS
+        // "level", not "subdivision level": the mode line above names the subdivision, and with
+        // "global swings out" the status must still fit on one line
+        return "level " + curve.levels() + " of " + Subdivision.MAX_LEVELS
                 + "   " + curve.size() + (curve.size() == 1 ? " point" : " points") + merged + ", " + onCurve
                 + " on the curve   " + CurveSettings.name(settings.parametrization()) + " t" + swing;
     }

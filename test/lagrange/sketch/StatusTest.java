@@ -35,7 +35,7 @@ class StatusTest {
         curve.release();
         curve.key('R', 0, 0);
         curve.key('R', 0, 0);
-        assertTrue(view.status().contains("subdivision level: 5 of 8"), view.status());
+        assertTrue(view.status().startsWith("level 5 of 8"), view.status());
         assertTrue(view.status().contains("2 points, 33 on the curve"), view.status());
         curve.press(300, 300);
         curve.drag(100, 100);

@@ -74,13 +74,17 @@ class SubdivisionCurveStatusTest {
         }
         curve.key('u', 0, 0);
         assertTrue(g.textWidth(view.status()) <= STATUS_WIDTH, g.textWidth(view.status()) + ": " + view.status());
-        // swinging out it is longer, yet within the window: the header gives a long status a line of its own
-        for (int i = 0; i < 6; i++) {
-            click(50 + 70 * i, i % 2 == 0 ? 150 : 450);
+        // swinging out it is longer, yet still on one line left of the picture, even with 30
+        // points at the highest level (7425 on the curve) and centripetal t, the longest name
+        for (int i = 0; i < 24; i++) {
+            click(45 + 21 * i, i % 2 == 0 ? 135 : 455);
         }
         curve.key('g', 0, 0);
-        assertTrue(view.status().contains("swings out"), view.status());
-        assertTrue(g.textWidth(view.status()) <= Sketch.SIZE - 2 * 10, g.textWidth(view.status()) + ": " + view.status());
+        while (curve.levels() < lagrange.Subdivision.MAX_LEVELS) {
+            curve.key('R', 0, 0);
+        }
+        assertTrue(view.status().contains("30 points, 7425 on the curve   centripetal t   global swings out"), view.status());
+        assertTrue(g.textWidth(view.status()) <= STATUS_WIDTH, g.textWidth(view.status()) + ": " + view.status());
         // the message that it swings out fits one line of the window
         assertTrue(g.textWidth(curve.message()) <= Sketch.SIZE - 2 * 10, curve.message());
         g.endDraw();
