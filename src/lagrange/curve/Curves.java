@@ -60,9 +60,9 @@ public final class Curves {
                 settings.nextParametrization();
                 forget(Scheme.LECTURE);
             }
-            case 'j', 'J' -> settings.toggle(Scheme.J_SPLINE);
+            case 'j', 'J' -> toggle(Scheme.J_SPLINE);
             case 'g', 'G' -> {
-                settings.toggle(Scheme.GLOBAL);
+                toggle(Scheme.GLOBAL);
                 globalWasOutside = false;
             }
             case '[', ']' -> {
@@ -79,6 +79,17 @@ public final class Curves {
             }
         }
         return "";
+    }
+
+    /**
+     * Shows or hides {@code scheme}'s curve; one hidden while a point is held stops being
+     * compared with its press, so that no faded copy of it stays on the screen.
+     */
+    private void toggle(Scheme scheme) {
+        settings.toggle(scheme);
+        if (!settings.shows(scheme)) {
+            moved.get(scheme).release();
+        }
     }
 
     /** Points came or went, or the settings changed: every curve is out of date, all of it. */

@@ -68,6 +68,7 @@ final class Constraints {
         }
         count = newTs.length;
         n = used;
+        edits++; // what was computed from the old constraints is out of date, even at the same n
         return "";
     }
 

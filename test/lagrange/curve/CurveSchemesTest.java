@@ -207,6 +207,21 @@ class CurveSchemesTest {
     }
 
     @Test
+    void aCurveHiddenWhileAPointIsHeldLeavesNoPressTimeCopy() {
+        clickAll(CLICKS);
+        keys("jg");
+        curve.press(CLICKS[2][0], CLICKS[2][1]);
+        curve.drag(CLICKS[2][0], CLICKS[2][1] + 40);
+        assertTrue(curves.comparing(Scheme.J_SPLINE) && curves.comparing(Scheme.GLOBAL));
+        keys("jg");
+        assertFalse(curves.comparing(Scheme.J_SPLINE), "hidden: its faded copy must not stay on the screen");
+        assertFalse(curves.comparing(Scheme.GLOBAL));
+        assertTrue(curves.comparing(Scheme.LECTURE), "the curve still shown still shows what moved");
+        keys("j");
+        assertFalse(curves.comparing(Scheme.J_SPLINE), "shown again during the same hold: drawn whole, in full colour");
+    }
+
+    @Test
     void thePressTimeCurveIsKeptWhileTheCurveMoves() {
         clickAll(CLICKS);
         double[][] before = curve.refined().clone();

@@ -52,6 +52,34 @@ class PlotRestoreTest {
     }
 
     @Test
+    void thePyramidShowsTheOpenedPointsEvenAtTheSameNProbeAndLevel() {
+        // as 'o' opening practice problem 4 after problem 3: four points each, t* and level alike
+        Optional<PlotState.Pyramid> shown = Optional.of(new PlotState.Pyramid(300, 1));
+        assertEquals("", plot.restore(new PlotState(List.of(new PlotState.Constraint(100, 200),
+                new PlotState.Constraint(200, 300), new PlotState.Constraint(400, 250), new PlotState.Constraint(500, 400)),
+                4, -1, Method.ITERATIVE, shown)));
+        double before = plot.pyramid().atProbe().value(1, 1);
+        double[] runBefore = plot.pyramid().curve(1, 1).clone();
+        double[] ts = {100, 260, 340, 500};
+        double[] ys = {300, 200, 450, 350};
+        List<PlotState.Constraint> opened = new ArrayList<>();
+        for (int i = 0; i < ts.length; i++) {
+            opened.add(new PlotState.Constraint(ts[i], ys[i]));
+        }
+        assertEquals("", plot.restore(new PlotState(opened, 4, -1, Method.ITERATIVE, shown)));
+        ProbeValues values = plot.pyramid().atProbe();
+        assertEquals(java.util.Arrays.deepToString(lagrange.Neville.tableau(ts, ys, 300)),
+                java.util.Arrays.deepToString(values.tableau()), "the tableau at t* of the opened points");
+        assertEquals(java.util.Arrays.toString(lagrange.Neville.weights(ts, 300)),
+                java.util.Arrays.toString(new double[] {values.weight(0), values.weight(1), values.weight(2), values.weight(3)}));
+        assertTrue(values.value(1, 1) != before, "not the old points' value");
+        double[] run = plot.pyramid().curve(1, 1);
+        assertEquals(lagrange.Neville.iterative(new double[] {260, 340}, new double[] {200, 450}, 300), run[300], 1e-9,
+                "the run P12 through the opened points 1 and 2");
+        assertTrue(run[300] != runBefore[300], "not the old run");
+    }
+
+    @Test
     void aSelectionOfNoneAndTheRecursiveMethodComeBack() {
         plot.key('i', 0, 0);
         plot.key('1', 0, 0);
