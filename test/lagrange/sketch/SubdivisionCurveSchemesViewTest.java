@@ -187,12 +187,18 @@ class SubdivisionCurveSchemesViewTest {
         return count;
     }
 
-    @Test
-    void whileAPointIsHeldWhatDidNotMoveIsFadedAndWhatMovedIsInFullColour() {
+    /** Twelve points zigzagging across the window, its edges long enough that a drag of point 6 leaves edges 0 and 10 still. */
+    private static int[][] zigzag() {
         int[][] zigzag = new int[12][];
         for (int i = 0; i < zigzag.length; i++) {
             zigzag[i] = new int[] {40 + 46 * i, i % 2 == 0 ? 250 : 400};
         }
+        return zigzag;
+    }
+
+    @Test
+    void whileAPointIsHeldWhatDidNotMoveIsFadedAndWhatMovedIsInFullColour() {
+        int[][] zigzag = zigzag();
         SubdivisionCurve curve = curveThrough(zigzag, "");
         SubdivisionCurveView view = new SubdivisionCurveView(curve, Offscreen.FONTS);
         curve.press(zigzag[6][0], zigzag[6][1]);
@@ -239,10 +245,7 @@ class SubdivisionCurveSchemesViewTest {
 
     @Test
     void whileAPointIsHeldItsPolygonEdgesFollowItAndTheOthersStay() {
-        int[][] zigzag = new int[12][];
-        for (int i = 0; i < zigzag.length; i++) {
-            zigzag[i] = new int[] {40 + 46 * i, i % 2 == 0 ? 250 : 400};
-        }
+        int[][] zigzag = zigzag();
         SubdivisionCurve curve = curveThrough(zigzag, "");
         SubdivisionCurveView view = new SubdivisionCurveView(curve, Offscreen.FONTS);
         curve.press(zigzag[6][0], zigzag[6][1]);
