@@ -95,20 +95,26 @@ class SubdivisionCurveSchemesViewTest {
 
     @Test
     void theCurvesAreClippedToTheDrawingAreaBetweenTheHeadersBands() {
-        // six points give a global polynomial that swings up under the top band
-        SubdivisionCurve curve = curveThrough(CLICKS, "g");
-        assertTrue(java.util.Arrays.stream(curve.curves().points(Scheme.GLOBAL)).anyMatch(p -> p[1] < Header.TOP_BAND / 2),
+        // six points give a global polynomial that swings up under the top band; upside down,
+        // down under the bottom one
+        int[][] upsideDown = java.util.Arrays.stream(CLICKS).map(c -> new int[] {c[0], 640 - c[1]}).toArray(int[][]::new);
+        SubdivisionCurve up = curveThrough(CLICKS, "g");
+        SubdivisionCurve down = curveThrough(upsideDown, "g");
+        assertTrue(java.util.Arrays.stream(up.curves().points(Scheme.GLOBAL)).anyMatch(p -> p[1] < Header.TOP_BAND / 2),
                 "the global polynomial goes under the top band");
-        PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
+        assertTrue(java.util.Arrays.stream(down.curves().points(Scheme.GLOBAL))
+                .anyMatch(p -> p[0] > 0 && p[0] < Sketch.SIZE && p[1] > Sketch.SIZE - Header.BOTTOM_BAND / 2),
+                "upside down, under the bottom band");
         // the clip reaches a stroke's width into each band, and the stroke half its width beyond that
         int reach = (int) (2 * CurveStroke.WEIGHT);
-        int inTopBand = colourInRows(g, 0, Header.TOP_BAND - reach, SubdivisionCurveView.GLOBAL_COLOUR);
-        int inBottomBand = colourInRows(g, Sketch.SIZE - Header.BOTTOM_BAND + reach, Sketch.SIZE,
-                SubdivisionCurveView.GLOBAL_COLOUR);
-        assertEquals(0, inTopBand, "nothing under the top band");
-        assertEquals(0, inBottomBand, "nothing under the bottom band");
-        int[] seen = pointsInColour(g, curve.curves(), Scheme.GLOBAL, SubdivisionCurveView.GLOBAL_COLOUR);
-        assertTrue(seen[0] > 10, "but drawn between them: " + seen[0]);
+        PGraphics g = Offscreen.render(new SubdivisionCurveView(up, Offscreen.FONTS));
+        assertEquals(0, colourInRows(g, 0, Header.TOP_BAND - reach, SubdivisionCurveView.GLOBAL_COLOUR),
+                "nothing under the top band");
+        int[] seen = pointsInColour(g, up.curves(), Scheme.GLOBAL, SubdivisionCurveView.GLOBAL_COLOUR);
+        assertTrue(seen[0] > 10, "but drawn between the bands: " + seen[0]);
+        PGraphics upsideDownDrawn = Offscreen.render(new SubdivisionCurveView(down, Offscreen.FONTS));
+        assertEquals(0, colourInRows(upsideDownDrawn, Sketch.SIZE - Header.BOTTOM_BAND + reach, Sketch.SIZE,
+                SubdivisionCurveView.GLOBAL_COLOUR), "nothing under the bottom band");
     }
 
     @Test
