@@ -14,6 +14,9 @@
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <processing.version>4.5.7</processing.version>
     <jmh.version>1.37</jmh.version>
+    <!-- the classes the mutation profile mutates; narrow it while working on a few:
+         mvn -q -Pmutation verify -Dpit.classes='lagrange.plot.*' -->
+    <pit.classes>lagrange.*</pit.classes>
   </properties>
 
   <dependencyManagement>
@@ -255,7 +258,7 @@
               </dependency>
             </dependencies>
             <configuration>
-              <targetClasses><param>lagrange.*</param></targetClasses>
+              <targetClasses><param>${pit.classes}</param></targetClasses>
               <excludedClasses><param>lagrange.sketch.*</param></excludedClasses>
               <targetTests><param>lagrange.*</param></targetTests>
               <excludedTestClasses>
