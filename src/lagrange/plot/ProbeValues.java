@@ -25,6 +25,7 @@ public final class ProbeValues {
     private String[][] blendTexts;
     private String[] weightTexts;
     private String[] weightFractions;
+    private String[] nodeTexts;
 
     ProbeValues(Constraints constraints, Probe probe) {
         this.constraints = constraints;
@@ -49,7 +50,9 @@ public final class ProbeValues {
         weightSum = 0;
         weightTexts = new String[n];
         weightFractions = new String[n];
+        nodeTexts = new String[n];
         for (int i = 0; i < n; i++) {
+            nodeTexts[i] = ShortNumbers.decimal(ts[i]);
             weightSum += weights[i];
             weightTexts[i] = ShortNumbers.decimal(weights[i]);
             weightFractions[i] = ShortNumbers.fraction(weights[i]);
@@ -123,6 +126,11 @@ public final class ProbeValues {
 
     public String weightText(int i) {
         return weightTexts[i];
+    }
+
+    /** Constraint i's t, as the panel writes it beside its value. */
+    public String nodeText(int i) {
+        return nodeTexts[i];
     }
 
     /** w_i(t*) as a small fraction ("-1/6"), or "" when it is none. */

@@ -4,25 +4,32 @@ import java.util.ArrayList;
 import java.util.List;
 import lagrange.curve.CurveSettings;
 import lagrange.curve.Scheme;
+import java.util.function.ToIntFunction;
 import processing.core.PConstants;
+import processing.core.PFont;
 import processing.core.PGraphics;
 
 /**
- * A small box at the top right of the drawing area that names each curve shown, in its colour,
- * beside a stroke of it: with two or three curves on the same points a student must know which
- * is which.
+ * Names each curve shown, in its colour, beside a stroke of it: with two or three curves on the
+ * same points a student must know which is which. It stands in the column, beside or below the
+ * drawing, so that it never hides a curve.
  */
-final class CurveLegend {
+final class CurveLegend implements Panel {
 
-    static final int RIGHT_MARGIN = 10;
-    /** Just below the header's band (drawn over whatever lies under it), where the legend starts. */
-    static final int TOP = Header.TOP_BAND + 6;
     static final int LINE = 17;
     static final int SAMPLE_LENGTH = 22;
     private static final int PADDING = 6;
     private static final int GAP = 6;
 
-    private CurveLegend() {
+    private final CurveSettings settings;
+    private final ToIntFunction<Scheme> colours;
+    private final PFont font;
+
+    /** The legend of the curves {@code settings} shows, each in its colour, written in {@code font}. */
+    CurveLegend(CurveSettings settings, ToIntFunction<Scheme> colours, PFont font) {
+        this.settings = settings;
+        this.colours = colours;
+        this.font = font;
     }
 
     /** The legend's lines, one per curve shown, in the order they are listed. */
@@ -47,31 +54,29 @@ final class CurveLegend {
         };
     }
 
-    /** Draws the legend; {@code colours} gives each scheme's colour. The font must be set. */
-    static void draw(PGraphics g, CurveSettings settings, java.util.function.ToIntFunction<Scheme> colours) {
+    @Override
+    public float height(PGraphics g, float width) {
+        return LINE * labels(settings).size() + PADDING;
+    }
+
+    @Override
+    public void draw(PGraphics g, float left, float top, float width) {
         List<String> labels = labels(settings);
-        float widest = 0;
-        for (String label : labels) {
-            widest = Math.max(widest, g.textWidth(label));
-        }
-        float width = PADDING + SAMPLE_LENGTH + GAP + widest + PADDING;
-        float left = g.width - RIGHT_MARGIN - width;
-        g.noStroke();
-        g.fill(255, 220);
-        g.rect(left, TOP, width, LINE * labels.size() + PADDING);
+        g.textFont(font);
         g.textAlign(PConstants.LEFT, PConstants.CENTER);
+        float textLeft = left + PADDING + SAMPLE_LENGTH + GAP;
         int line = 0;
         for (Scheme scheme : Scheme.values()) {
             if (!settings.shows(scheme)) {
                 continue;
             }
-            float y = TOP + PADDING / 2f + LINE * (line + 0.5f);
+            float y = top + PADDING / 2f + LINE * (line + 0.5f);
             int colour = colours.applyAsInt(scheme);
             g.stroke(colour);
             g.strokeWeight(CurveStroke.WEIGHT);
             g.line(left + PADDING, y, left + PADDING + SAMPLE_LENGTH, y);
             g.fill(colour);
-            g.text(labels.get(line), left + PADDING + SAMPLE_LENGTH + GAP, y - 1);
+            g.text(TextFit.shorten(g, labels.get(line), left + width - PADDING - textLeft), textLeft, y - 1);
             line++;
         }
     }

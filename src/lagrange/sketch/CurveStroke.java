@@ -4,6 +4,7 @@ import lagrange.curve.Clipping;
 import lagrange.curve.Curves;
 import lagrange.curve.Polyline;
 import lagrange.curve.Scheme;
+import lagrange.window.Layout;
 import processing.core.PConstants;
 import processing.core.PGraphics;
 
@@ -74,7 +75,7 @@ final class CurveStroke {
         // a little into the bands, so that a clipped end's cap lies under them
         double margin = WEIGHT;
         double top = Header.TOP_BAND - margin;
-        double bottom = g.height - Header.BOTTOM_BAND + margin;
+        double bottom = Layout.STAGE - Header.BOTTOM_BAND + margin;
         g.stroke(strokeColour);
         g.strokeWeight(WEIGHT);
         g.strokeCap(PConstants.PROJECT);
@@ -83,7 +84,7 @@ final class CurveStroke {
             double[] b = curve[drawn.kept[k]];
             boolean changed = moved == null
                     || moved.moved(scheme, drawn.kept[k - 1]) || moved.moved(scheme, drawn.kept[k]);
-            if (changed && Clipping.segment(a[0], a[1], b[0], b[1], -margin, top, g.width + margin, bottom, clipped)) {
+            if (changed && Clipping.segment(a[0], a[1], b[0], b[1], -margin, top, Layout.STAGE + margin, bottom, clipped)) {
                 g.line((float) clipped[0], (float) clipped[1], (float) clipped[2], (float) clipped[3]);
             }
         }

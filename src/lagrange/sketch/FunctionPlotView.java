@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import java.util.List;
 import lagrange.files.SnapshotReader;
 import lagrange.Neville.Method;
 import lagrange.mode.Area;
@@ -7,6 +8,7 @@ import lagrange.mode.Mode;
 import lagrange.plot.FunctionPlot;
 import lagrange.plot.ProbeValues;
 import lagrange.plot.Pyramid;
+import lagrange.window.Layout;
 import processing.core.PConstants;
 import processing.core.PGraphics;
 import processing.data.JSONArray;
@@ -63,24 +65,27 @@ final class FunctionPlotView implements View {
         drawConstraints(g);
     }
 
-    /**
-     * The probe, the dots at t* and the panel, on the half of the area that the selected point
-     * leaves free; the disks come after, so no point is ever hidden by the panel.
-     */
+    /** The probe with its label at the top of the area, and the dots at t*; the panel is in the column. */
     private void drawPyramid(PGraphics g, Pyramid pyramid, boolean withValues) {
         Area area = plot.area();
         float top = (float) area.top() - NumberedDisk.DIAMETER / 2;
         float bottom = (float) area.bottom() + NumberedDisk.DIAMETER / 2;
-        boolean above = pyramid.panelAbove(plot.selected());
         g.textFont(fonts.text);
-        PyramidCurves.drawProbe(g, pyramid, top, bottom, above);
-        if (!withValues) {
-            return;
+        PyramidCurves.drawProbe(g, pyramid, top, bottom, false);
+        if (withValues) {
+            PyramidCurves.drawDots(g, pyramid.atProbe(), pyramid.level(), colour(plot.method()));
         }
-        ProbeValues values = pyramid.atProbe();
-        PyramidCurves.drawDots(g, values, pyramid.level(), colour(plot.method()));
-        float height = PyramidPanel.height(values.n());
-        PyramidPanel.draw(g, values, pyramid.level(), colour(plot.method()), above ? top : bottom - height);
+    }
+
+    /** Neville's pyramid at t*, when it is shown and there is a polynomial: all its rows beside the stage, a few below it. */
+    @Override
+    public List<Panel> panels(boolean beside) {
+        Pyramid pyramid = plot.pyramid();
+        if (!pyramid.isShown() || !pyramid.hasPolynomial()) {
+            return List.of();
+        }
+        return List.of(new PyramidPanel(pyramid.atProbe(), pyramid.level(), colour(plot.method()),
+                beside ? PyramidPanel.ROWS_BESIDE : PyramidPanel.ROWS_BELOW));
     }
 
     /**
@@ -98,12 +103,12 @@ final class FunctionPlotView implements View {
         int last = samples.length - 1;
         int anchor = 0;
         for (int k = 2; k <= last; k++) {
-            if (k - anchor > MAX_RUN || strays(samples, anchor, k, g.height)) {
-                g.line(anchor, onCanvas(samples[anchor], g.height), k - 1, onCanvas(samples[k - 1], g.height));
+            if (k - anchor > MAX_RUN || strays(samples, anchor, k, Layout.STAGE)) {
+                g.line(anchor, onCanvas(samples[anchor], Layout.STAGE), k - 1, onCanvas(samples[k - 1], Layout.STAGE));
                 anchor = k - 1;
             }
         }
-        g.line(anchor, onCanvas(samples[anchor], g.height), last, onCanvas(samples[last], g.height));
+        g.line(anchor, onCanvas(samples[anchor], Layout.STAGE), last, onCanvas(samples[last], Layout.STAGE));
         g.strokeCap(PConstants.ROUND);
     }
 

@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
+import lagrange.window.Layout;
 import processing.core.PApplet;
 import processing.core.PConstants;
 import processing.core.PGraphics;
@@ -71,16 +72,16 @@ final class Header {
     }
 
     /**
-     * Draws the header over a view's drawing: mode {@code index} of {@code modes}, with the
-     * view's status and the mode's help and message, and the sketch's own {@code notice} (such
-     * as a snap's result).
+     * Draws the header over a view's drawing, in stage units: mode {@code index} of {@code modes},
+     * with the view's status and the mode's help, and {@code messages} (the mode's and the
+     * sketch's own, such as a snap's result; "" for none) in the band above the help.
      */
-    void draw(PGraphics g, int index, int modes, View view, String notice) {
+    void draw(PGraphics g, int index, int modes, View view, String messages) {
         Mode mode = view.mode();
         g.noStroke();
         g.fill(255, BAND_ALPHA);
-        g.rect(0, 0, g.width, TOP_BAND);
-        g.rect(0, g.height - BOTTOM_BAND, g.width, BOTTOM_BAND);
+        g.rect(0, 0, Layout.STAGE, TOP_BAND);
+        g.rect(0, Layout.STAGE - BOTTOM_BAND, Layout.STAGE, BOTTOM_BAND);
         g.textAlign(PConstants.LEFT, PConstants.BASELINE);
         g.textFont(fonts.heading);
         g.fill(0);
@@ -100,13 +101,13 @@ final class Header {
             g.text(status.get(i), MARGIN, TOP_BASELINES[first + i]);
         }
         drawPicture(g);
-        drawMessages(g, String.join("\n", nonEmpty(mode.message(), notice)));
+        drawMessages(g, messages);
         g.fill(0);
         g.textFont(fonts.text);
         g.textAlign(PConstants.LEFT, PConstants.BASELINE);
         String[] help = mode.help().split("\n");
         for (int i = 0; i < Math.min(help.length, HELP_LINES); i++) {
-            g.text(TextFit.shorten(g, help[i], g.width - 2 * MARGIN), MARGIN, g.height - BOTTOM_BAND + LINE + i * LINE);
+            g.text(TextFit.shorten(g, help[i], Layout.STAGE - 2 * MARGIN), MARGIN, Layout.STAGE - BOTTOM_BAND + LINE + i * LINE);
         }
     }
 
@@ -118,12 +119,12 @@ final class Header {
     /** The room of top line {@code line}: up to the picture while beside it, else the whole width. */
     private static float lineWidth(PGraphics g, int line) {
         boolean besidePicture = TOP_BASELINES[line] - g.textAscent() <= PICTURE_TOP + PICTURE_HEIGHT;
-        return (besidePicture ? pictureLeft(g.width) - MARGIN : g.width - MARGIN) - MARGIN;
+        return (besidePicture ? pictureLeft(Layout.STAGE) - MARGIN : Layout.STAGE - MARGIN) - MARGIN;
     }
 
     /** The author's picture at the top right, or a box that says why there is none. */
     private void drawPicture(PGraphics g) {
-        int left = pictureLeft(g.width);
+        int left = pictureLeft(Layout.STAGE);
         if (author.picture != null) {
             g.image(author.picture, left, PICTURE_TOP, PICTURE_WIDTH, PICTURE_HEIGHT);
             return;
@@ -152,12 +153,12 @@ final class Header {
         if (messages.isEmpty()) {
             return;
         }
-        List<String> lines = TextFit.wrap(g, messages, MAX_MESSAGE_LINES, g.width - 2 * MARGIN);
-        int bottom = g.height - BOTTOM_BAND;
+        List<String> lines = TextFit.wrap(g, messages, MAX_MESSAGE_LINES, Layout.STAGE - 2 * MARGIN);
+        int bottom = Layout.STAGE - BOTTOM_BAND;
         int top = bottom - LINE * lines.size() - MESSAGE_GAP;
         g.noStroke();
         g.fill(255, BAND_ALPHA);
-        g.rect(0, top, g.width, bottom - top);
+        g.rect(0, top, Layout.STAGE, bottom - top);
         g.fill(MESSAGE_COLOUR);
         g.textAlign(PConstants.LEFT, PConstants.BASELINE);
         for (int i = 0; i < lines.size(); i++) {
@@ -165,7 +166,13 @@ final class Header {
         }
     }
 
-    private static String[] nonEmpty(String... texts) {
-        return Arrays.stream(texts).filter(s -> s != null && !s.isEmpty()).toArray(String[]::new);
+    /** The mode's message and the sketch's notice, one a line, leaving out those that are empty. */
+    static String messages(String... texts) {
+        return String.join("\n", Arrays.stream(texts).filter(s -> s != null && !s.isEmpty()).toArray(String[]::new));
+    }
+
+    /** Whether the messages fit the one message line the stage keeps free; the body font must be set. */
+    static boolean fitsOneMessageLine(PGraphics g, String messages) {
+        return TextFit.wrap(g, messages, 2, Layout.STAGE - 2 * MARGIN).size() == 1;
     }
 }

@@ -4,6 +4,7 @@ import java.awt.RenderingHints;
 import lagrange.plot.ProbeValues;
 import lagrange.plot.Pyramid;
 import processing.awt.PGraphicsJava2D;
+import lagrange.window.Layout;
 import processing.core.PConstants;
 import processing.core.PGraphics;
 
@@ -84,7 +85,7 @@ final class PyramidCurves {
         g.line(x, top, x, bottom);
         String label = "t* = " + lagrange.plot.ShortNumbers.decimal(pyramid.probe());
         float width = g.textWidth(label) + 6;
-        float left = Math.max(0, Math.min(x - width / 2, g.width - width));
+        float left = Math.max(0, Math.min(x - width / 2, Layout.STAGE - width));
         float y = labelBelow ? bottom - 16 : top;
         g.noStroke();
         g.fill(255);
@@ -117,6 +118,6 @@ final class PyramidCurves {
     }
 
     private static void dot(PGraphics g, float x, double y, float diameter) {
-        g.ellipse(x, FunctionPlotView.onCanvas(y, g.height), diameter, diameter);
+        g.ellipse(x, FunctionPlotView.onCanvas(y, Layout.STAGE), diameter, diameter);
     }
 }

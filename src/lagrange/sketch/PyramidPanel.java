@@ -3,89 +3,108 @@ package lagrange.sketch;
 import java.awt.Font;
 import lagrange.plot.ProbeValues;
 import lagrange.plot.Pyramid;
+import lagrange.plot.ShortNumbers;
 import processing.core.PConstants;
 import processing.core.PFont;
 import processing.core.PGraphics;
 
 /**
  * The pyramid of values at t*, laid out as the lecture draws it: the n constraints' values in
- * the bottom row, each higher entry centred between the two it blends, named in Goldman's
- * notation with its value and its blend weight s; under each constraint its Lagrange weight.
- * The chosen level's entries carry their curves' shades. Past {@link #MOST_ROWS} rows only those
- * around the chosen level are shown, so that ten points stay readable.
+ * the bottom row, each beside its t, each higher entry centred between the two it blends, named
+ * in Goldman's notation with its value and its blend weight s; under each constraint its
+ * Lagrange weight. The chosen level's entries carry their curves' shades. It stands in the
+ * column, beside or below the drawing; past {@code mostRows} rows only those around the chosen
+ * level are shown, so that a band below the drawing stays low.
  */
-final class PyramidPanel {
+final class PyramidPanel implements Panel {
 
-    /** Ten cells in a row of 588 pixels leave each about 58: a 10-pixel face fits "-0.1667". */
-    private static final PFont SMALL = new PFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10), true);
-    static final int MOST_ROWS = 5;
+    /** Ten cells in a row of 400 units leave each 40: an 11-unit face fits "-0.1667" in 36. */
+    static final PFont SMALL = new PFont(new Font(Font.SANS_SERIF, Font.PLAIN, 11), true);
+    /** Rows in the column beside the drawing, where the panel has the stage's height: all of ten. */
+    static final int ROWS_BESIDE = 10;
+    /** Rows in the band below the drawing, which takes its height from the drawing. */
+    static final int ROWS_BELOW = 3;
     static final float MARGIN = 6;
-    private static final float LINE = 11;
+    static final float LINE = 13;
     private static final float ROW_GAP = 3;
-    static final int BACKGROUND = 0xF0FFFFFF;
     private static final int BELOW_TEXT = 0xFF6A6A6A;
     private static final int CELL_TINT_ALPHA = 0x38;
 
-    private PyramidPanel() {
+    private final ProbeValues values;
+    private final int level;
+    private final int methodColour;
+    private final int mostRows;
+
+    /** The pyramid of {@code values} with {@code level} chosen, at most {@code mostRows} rows of it. */
+    PyramidPanel(ProbeValues values, int level, int methodColour, int mostRows) {
+        this.values = values;
+        this.level = level;
+        this.methodColour = methodColour;
+        this.mostRows = mostRows;
     }
 
-    /** The lowest row shown: rows lowest..lowest+MOST_ROWS-1 hold the chosen level and the one below. */
-    static int lowestRow(int n, int level) {
-        return Math.max(0, Math.min(level - MOST_ROWS / 2, n - MOST_ROWS));
+    /** The lowest row shown: rows lowest..lowest+rows-1 hold the chosen level and the one below. */
+    static int lowestRow(int n, int level, int rows) {
+        return Math.max(0, Math.min(level - rows / 2, n - rows));
     }
 
-    /** The panel's height for n points: a title, the rows shown, two lines of weights. */
-    static float height(int n) {
-        int rows = Math.min(n, MOST_ROWS);
-        return MARGIN + LINE + rows * (3 * LINE + ROW_GAP) + 2 * LINE + MARGIN;
+    private int rows() {
+        return Math.min(values.n(), mostRows);
     }
 
-    /** Draws the panel with its top at {@code top}, across the window. */
-    static void draw(PGraphics g, ProbeValues values, int level, int methodColour, float top) {
+    /** A title of two lines, the rows shown, two lines of weights. */
+    @Override
+    public float height(PGraphics g, float width) {
+        return MARGIN + 2 * LINE + rows() * (3 * LINE + ROW_GAP) + 2 * LINE + MARGIN;
+    }
+
+    @Override
+    public void draw(PGraphics g, float left, float top, float width) {
         int n = values.n();
-        float slot = (g.width - 2 * MARGIN) / n;
-        g.noStroke();
-        g.fill(BACKGROUND);
-        g.rect(0, top, g.width, height(n));
+        float slot = (width - 2 * MARGIN) / n;
         g.textFont(SMALL);
         g.fill(0);
         g.textAlign(PConstants.LEFT, PConstants.TOP);
-        g.text("Neville's pyramid at t* = " + lagrange.plot.ShortNumbers.decimal(values.t()) + ", level " + level
-                + " of " + (n - 1) + "; s = (t* - ti) / (ti+j - ti); under each Pi: its weight wi(t*), sum "
-                + lagrange.plot.ShortNumbers.decimal(values.weightSum()), MARGIN, top + MARGIN);
+        g.text(TextFit.shorten(g, "Neville's pyramid at t* = " + ShortNumbers.decimal(values.t()) + ", level "
+                + level + " of " + (n - 1), width - 2 * MARGIN), left + MARGIN, top + MARGIN);
+        g.text(TextFit.shorten(g, "s = (t* - ti) / (ti+j - ti); under each Pi its weight wi(t*), sum "
+                + ShortNumbers.decimal(values.weightSum()), width - 2 * MARGIN), left + MARGIN, top + MARGIN + LINE);
 
-        int lowest = lowestRow(n, level);
-        int highest = Math.min(n - 1, lowest + MOST_ROWS - 1);
-        float rowsTop = top + MARGIN + LINE;
+        int rows = rows();
+        int lowest = lowestRow(n, level, rows);
+        int highest = lowest + rows - 1;
+        float rowsTop = top + MARGIN + 2 * LINE;
         g.textAlign(PConstants.CENTER, PConstants.TOP);
         for (int j = highest; j >= lowest; j--) {
             float y = rowsTop + (highest - j) * (3 * LINE + ROW_GAP);
             for (int i = 0; i + j < n; i++) {
-                float x = MARGIN + slot * (i + j / 2f + 0.5f);
-                cell(g, values, j, i, x, y, slot, textColour(j, level, n, methodColour), j == level);
+                float x = left + MARGIN + slot * (i + j / 2f + 0.5f);
+                cell(g, j, i, x, y, slot, textColour(j, n), j == level);
             }
         }
-        float weightsTop = rowsTop + (highest - lowest + 1) * (3 * LINE + ROW_GAP);
+        float weightsTop = rowsTop + rows * (3 * LINE + ROW_GAP);
         g.fill(0);
         for (int i = 0; i < n; i++) {
-            float x = MARGIN + slot * (i + 0.5f);
-            // the fraction beside the name, the decimal below: each line fits a tenth of the window
-            g.text(("w" + i + " " + values.weightFraction(i)).trim(), x, weightsTop);
-            g.text(values.weightText(i), x, weightsTop + LINE);
+            float x = left + MARGIN + slot * (i + 0.5f);
+            // the fraction beside the name, the decimal below: each line fits its slot
+            g.text(TextFit.shorten(g, ("w" + i + " " + values.weightFraction(i)).trim(), slot), x, weightsTop);
+            g.text(TextFit.shorten(g, values.weightText(i), slot), x, weightsTop + LINE);
         }
     }
 
     /** The apex in the polynomial's colour, the level below greyed as its curves are, the rest black. */
-    private static int textColour(int j, int level, int n, int methodColour) {
+    private int textColour(int j, int n) {
         if (j == n - 1 && j != level) {
             return methodColour;
         }
         return j == level - 1 ? BELOW_TEXT : 0xFF000000;
     }
 
-    /** One entry: its name, its value at t*, and (above the bottom row) its blend weight s. */
-    private static void cell(PGraphics g, ProbeValues values, int j, int i, float x, float y, float slot,
-            int colour, boolean chosen) {
+    /**
+     * One entry: its name, its value at t*, and its blend weight s; in the bottom row, the
+     * constraint's own t in place of s, so that every P_i is read with its t_i.
+     */
+    private void cell(PGraphics g, int j, int i, float x, float y, float slot, int colour, boolean chosen) {
         if (chosen) {
             int shade = PyramidCurves.shade(i);
             g.stroke(shade);
@@ -95,10 +114,9 @@ final class PyramidPanel {
             g.noStroke();
         }
         g.fill(colour);
-        g.text(Pyramid.name(j, i), x, y);
-        g.text(values.valueText(j, i), x, y + LINE);
-        if (j > 0) {
-            g.text("s " + values.blendText(j, i), x, y + 2 * LINE);
-        }
+        g.text(TextFit.shorten(g, Pyramid.name(j, i), slot - 4), x, y);
+        g.text(TextFit.shorten(g, values.valueText(j, i), slot - 4), x, y + LINE);
+        String below = j > 0 ? "s " + values.blendText(j, i) : "t " + values.nodeText(i);
+        g.text(TextFit.shorten(g, below, slot - 4), x, y + 2 * LINE);
     }
 }

@@ -8,16 +8,21 @@ import lagrange.mode.Area;
 import lagrange.mode.Mode;
 import lagrange.mode.Notice;
 import lagrange.plot.FunctionPlot;
+import lagrange.window.Arguments;
+import lagrange.window.Layout;
 import processing.core.PApplet;
 
 /**
- * The window: it hands each event to the current mode's model as plain numbers, and each frame
- * asks the mode's view to draw. TAB goes to the next mode; 'p' (or 'P') snaps a picture in every
- * mode, of a frame drawn without the sketch's notice, so that no picture shows an earlier snap's.
+ * The window: it hands each event to the current mode's model as plain numbers in stage units,
+ * and each frame asks the {@link Frame} to draw the mode's view on the stage, scaled into the
+ * window as the {@link Layout} says, with its panels in the column. TAB goes to the next mode;
+ * 'p' (or 'P') snaps a picture in every mode, of a frame drawn without the sketch's notice, so
+ * that no picture shows an earlier snap's.
  */
 public class Sketch extends PApplet {
 
-    static final int SIZE = 600;
+    /** The stage's side: the models', the files' and the tests' units. */
+    static final int SIZE = Layout.STAGE;
     /** The grey level every frame starts from (white); the curve mode's press layer is filled with it too. */
     static final int BACKGROUND = 255;
 
@@ -32,14 +37,33 @@ public class Sketch extends PApplet {
     private Opener opener;
     /** What the last opened file is (or why it did not open): shown until the next press or key. */
     private String opening = "";
+    private Arguments arguments;
+    private Frame frame;
+    /** Where the stage lies: computed each frame, but kept while a button is held, so nothing moves under it. */
+    private Layout layout = Layout.of(SIZE, SIZE, 0);
 
     public static void main(String[] args) {
+        try {
+            Arguments.parse(List.of(args));
+        } catch (IllegalArgumentException wrong) {
+            System.err.println("lagrange-neville: " + wrong.getMessage());
+            System.exit(2);
+        }
         PApplet.main(Sketch.class, args);
     }
 
     @Override
     public void settings() {
-        size(SIZE, SIZE);
+        arguments = Arguments.parse(args == null ? List.of() : List.of(args));
+        if (arguments.present()) {
+            if (arguments.display() > 0) {
+                fullScreen(arguments.display());
+            } else {
+                fullScreen();
+            }
+        } else {
+            size(arguments.width(), arguments.height());
+        }
         smooth(4);
     }
 
@@ -49,17 +73,28 @@ public class Sketch extends PApplet {
         File data = DataFiles.folder(sketchFile(""));
         header = new Header(data, this, fonts);
         surface.setTitle(header.title());
+        surface.setResizable(true);
+        // a frame made resizable once shown loses the keyboard (seen under Xvfb): give it back
+        if (surface.getNative() instanceof java.awt.Component canvas) {
+            java.awt.EventQueue.invokeLater(() -> {
+                java.awt.Window window = javax.swing.SwingUtilities.getWindowAncestor(canvas);
+                if (window != null) {
+                    window.toFront();
+                    window.requestFocus();
+                }
+                canvas.requestFocus();
+            });
+        }
+        frame = new Frame(header, fonts);
         snapshots = new Snapshots(sketchFile("pictures"));
-        Area points = Header.freeArea(width, height, NumberedDisk.DIAMETER / 2);
+        Area points = Header.freeArea(SIZE, SIZE, NumberedDisk.DIAMETER / 2);
         views = List.of(
-                new FunctionPlotView(new FunctionPlot(width, points), fonts),
+                new FunctionPlotView(new FunctionPlot(SIZE, points), fonts),
                 new SubdivisionCurveView(new SubdivisionCurve(points), fonts),
-                new AnimationView(AnimationView.model(width, height), fonts, width, height));
+                new AnimationView(AnimationView.model(SIZE, SIZE), fonts, SIZE, SIZE));
         // the one argument after the class name: a snapshot's or an example's JSON to open
         opener = new Opener(new File(data, "examples"), sketchFile("pictures"), views);
-        if (args != null && args.length > 0) {
-            show(opener.open(new File(args[0])));
-        }
+        arguments.file().ifPresent(file -> show(opener.open(new File(file))));
     }
 
     /** Says what opening a file did, and goes to its mode if it opened. */
@@ -81,14 +116,17 @@ public class Sketch extends PApplet {
         int now = millis();
         mode().advance((now - lastMillis) / 1000.0);
         lastMillis = now;
-        background(BACKGROUND);
         View view = views.get(current);
-        view.draw(g);
         String shown = notice.textAt(now).isEmpty() ? opening : notice.textAt(now);
-        header.draw(g, current, views.size(), view, snapRequested ? "" : shown);
+        Frame.Content content = new Frame.Content(view, current, views.size(),
+                Header.messages(mode().message(), snapRequested ? "" : shown), List.of());
+        if (!mousePressed || layout.width() != width || layout.height() != height) {
+            layout = frame.layout(g, content);
+        }
+        frame.draw(g, layout, content);
         if (snapRequested) {
             snapRequested = false;
-            notice = new Notice(snapshots.snap(g, view.snapshot()), now);
+            notice = new Notice(snapshots.snap(g, view.snapshot(), layout, pixelDensity), now);
         }
     }
 
@@ -96,17 +134,22 @@ public class Sketch extends PApplet {
     public void mousePressed() {
         notice = Notice.NONE;
         opening = "";
-        mode().press(mouseX, mouseY);
+        // a press in the column or the letterbox is on no drawing
+        if (layout.onStage(mouseX, mouseY)) {
+            mode().press(layout.stageX(mouseX), layout.stageY(mouseY));
+        }
     }
 
     @Override
     public void mouseMoved() {
-        mode().hover(mouseX, mouseY);
+        if (layout.onStage(mouseX, mouseY)) {
+            mode().hover(layout.stageX(mouseX), layout.stageY(mouseY));
+        }
     }
 
     @Override
     public void mouseDragged() {
-        mode().drag(mouseX, mouseY);
+        mode().drag(layout.stageX(mouseX), layout.stageY(mouseY));
     }
 
     @Override
@@ -126,7 +169,7 @@ public class Sketch extends PApplet {
         } else if (key == 'o' || key == 'O') {
             show(opener.next());
         } else if (key != CODED) {
-            mode().key(key, mouseX, mouseY);
+            mode().key(key, layout.stageX(mouseX), layout.stageY(mouseY));
         } else if (arrow(keyCode) != null) {
             mode().arrow(arrow(keyCode));
         }

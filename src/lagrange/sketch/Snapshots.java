@@ -2,6 +2,7 @@ package lagrange.sketch;
 
 import java.io.File;
 import lagrange.mode.PictureNumbering;
+import lagrange.window.Layout;
 import processing.core.PGraphics;
 import processing.data.JSONObject;
 
@@ -17,8 +18,16 @@ final class Snapshots {
         this.folder = folder;
     }
 
-    /** Saves the last frame drawn into {@code frame}, and {@code data}; returns what to tell the user. */
-    String snap(PGraphics frame, JSONObject data) {
+    /**
+     * Saves the last frame drawn into {@code frame}, and {@code data} with where the stage lies
+     * in the picture: picture pixel = view.x + view.scale * stage unit (likewise y), in the
+     * picture's own pixels, so times the screen's {@code density}. Returns what to tell the user.
+     */
+    String snap(PGraphics frame, JSONObject data, Layout layout, int density) {
+        data.setJSONObject("view", new JSONObject()
+                .setDouble("x", layout.stageX() * density)
+                .setDouble("y", layout.stageY() * density)
+                .setDouble("scale", layout.scale() * density));
         if (!folder.isDirectory() && !folder.mkdirs() || !folder.canWrite()) {
             return "cannot snap: " + folder + " cannot be written";
         }

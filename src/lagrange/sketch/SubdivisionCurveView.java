@@ -1,6 +1,7 @@
 package lagrange.sketch;
 
 import java.util.EnumMap;
+import java.util.List;
 import java.util.Map;
 import java.util.function.IntPredicate;
 import lagrange.files.SnapshotReader;
@@ -72,12 +73,23 @@ final class SubdivisionCurveView implements View {
         }
 
         g.textFont(fonts.text);
-        if (curve.size() >= 2) {
-            CurveLegend.draw(g, curve.settings(), SubdivisionCurveView::colour);
-        }
         for (int i = 0; i < curve.size(); i++) {
             NumberedDisk.draw(g, curve.x(i), curve.y(i), i);
         }
+    }
+
+    /**
+     * The legend, once there is a curve: beside the stage always, below it only when two or more
+     * curves are shown, as one curve needs no name there and the band would take the drawing's room.
+     */
+    @Override
+    public List<Panel> panels(boolean beside) {
+        CurveSettings settings = curve.settings();
+        boolean several = CurveLegend.labels(settings).size() > 1;
+        if (curve.size() < 2 || !beside && !several) {
+            return List.of();
+        }
+        return List.of(new CurveLegend(settings, SubdivisionCurveView::colour, fonts.text));
     }
 
     /**

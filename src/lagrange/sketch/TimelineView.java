@@ -6,6 +6,7 @@ import lagrange.animation.AnimationModel;
 import lagrange.animation.AnimationStatus;
 import lagrange.animation.Keyframe;
 import lagrange.animation.Timeline;
+import lagrange.window.Layout;
 import processing.core.PConstants;
 import processing.core.PGraphics;
 
@@ -45,7 +46,7 @@ final class TimelineView {
         float y = (float) line.y();
         g.noStroke();
         g.fill(BAND_COLOUR);
-        g.rect(0, y - BAND_ABOVE, g.width, BAND_ABOVE + BAND_BELOW);
+        g.rect(0, y - BAND_ABOVE, Layout.STAGE, BAND_ABOVE + BAND_BELOW);
         g.stroke(0);
         g.strokeWeight(1);
         g.line((float) line.left(), y, (float) line.right(), y);

@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import java.util.List;
 import lagrange.mode.Mode;
 import processing.core.PGraphics;
 import processing.data.JSONObject;
@@ -10,8 +11,16 @@ interface View {
     /** The model this view draws, which the window's events go to. */
     Mode mode();
 
-    /** Draws the mode below the header, onto any graphics of the window's size. */
+    /** Draws the mode below the header, in stage units (a {@link lagrange.window.Layout#STAGE} square). */
     void draw(PGraphics g);
+
+    /**
+     * The panels that explain the drawing, top to bottom, for the column: {@code beside} the
+     * stage in a wide window, or in a band below it, which the stage shrinks to make room for.
+     */
+    default List<Panel> panels(boolean beside) {
+        return List.of();
+    }
 
     /** One line of the mode's state (method, level, time...), written under the header. */
     String status();

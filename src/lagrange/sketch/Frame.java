@@ -1,0 +1,71 @@
+package lagrange.sketch;
+
+import java.util.ArrayList;
+import java.util.List;
+import lagrange.window.Layout;
+import processing.core.PGraphics;
+
+/**
+ * One frame of the window, as {@link Sketch#draw} and the tests draw it: the stage (the mode's
+ * view and the header, in stage units, scaled into the window and clipped to it) and the column
+ * of panels beside or below it. What goes into the column is decided here: the view's panels,
+ * the lesson's, and in a wide window any message longer than the stage's one message line.
+ */
+final class Frame {
+
+    /** Around the stage and the column, where the window is not the shape of both. */
+    static final int LETTERBOX = 0xFFE8E8E8;
+
+    private final Header header;
+    private final Fonts fonts;
+
+    Frame(Header header, Fonts fonts) {
+        this.header = header;
+        this.fonts = fonts;
+    }
+
+    /** What one frame shows: the view of mode {@code index} of {@code modes}, the messages and the lesson's panels. */
+    record Content(View view, int index, int modes, String messages, List<Panel> lesson) {
+    }
+
+    /** The panels of the column, top to bottom. */
+    List<Panel> panels(PGraphics g, Content content, boolean wide) {
+        List<Panel> panels = new ArrayList<>(content.lesson());
+        panels.addAll(content.view().panels(wide));
+        if (wide && !stageMessage(g, content)) {
+            panels.add(new MessagePanel(content.messages(), fonts.text));
+        }
+        return panels;
+    }
+
+    /** Whether the messages fit the stage's one message line; in a square window they always stay there. */
+    private boolean stageMessage(PGraphics g, Content content) {
+        g.textFont(fonts.text);
+        return content.messages().isEmpty() || Header.fitsOneMessageLine(g, content.messages());
+    }
+
+    /** The layout of a window of g's size for this content. */
+    Layout layout(PGraphics g, Content content) {
+        boolean wide = Layout.isWide(g.width, g.height);
+        float band = wide ? 0 : Column.height(g, panels(g, content, false), Layout.STAGE);
+        return Layout.of(g.width, g.height, band);
+    }
+
+    /** Draws the frame into g, laid out as {@code layout} says (computed for this content, or kept from a press). */
+    void draw(PGraphics g, Layout layout, Content content) {
+        g.background(LETTERBOX);
+        g.pushMatrix();
+        g.translate((float) layout.stageX(), (float) layout.stageY());
+        g.scale((float) layout.scale());
+        g.noStroke();
+        g.fill(Sketch.BACKGROUND);
+        g.rect(0, 0, Layout.STAGE, Layout.STAGE);
+        g.clip(0, 0, Layout.STAGE, Layout.STAGE);
+        content.view().draw(g);
+        boolean inStage = !layout.wide() || stageMessage(g, content);
+        header.draw(g, content.index(), content.modes(), content.view(), inStage ? content.messages() : "");
+        g.noClip();
+        g.popMatrix();
+        Column.draw(g, layout, panels(g, content, layout.wide()));
+    }
+}
