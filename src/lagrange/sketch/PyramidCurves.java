@@ -81,7 +81,7 @@ final class PyramidCurves {
     static void drawProbe(PGraphics g, Pyramid pyramid, float top, float bottom, boolean labelBelow) {
         float x = (float) pyramid.probe();
         g.stroke(PROBE_COLOUR);
-        g.strokeWeight(1);
+        g.strokeWeight(1.5f);
         g.line(x, top, x, bottom);
         String label = "t* = " + lagrange.plot.ShortNumbers.decimal(pyramid.probe());
         float width = g.textWidth(label) + 6;

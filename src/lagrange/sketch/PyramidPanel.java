@@ -52,10 +52,46 @@ final class PyramidPanel implements Panel {
         return Math.min(values.n(), mostRows);
     }
 
+    /**
+     * Lines an entry takes in a column this wide: one ("P012 229.6 s 1.532") where every entry
+     * fits its slot so, else two ("P012 229.6" over "s 1.532"), else three (name, value, s), as
+     * in a pyramid of ten points.
+     */
+    private int cellLines(PGraphics g, float width) {
+        float room = (width - 2 * MARGIN) / values.n() - 6;
+        g.textFont(SMALL);
+        int lines = 1;
+        for (int j = 0; j < values.n(); j++) {
+            for (int i = 0; i + j < values.n(); i++) {
+                if (g.textWidth(named(j, i)) > room || g.textWidth(below(j, i)) > room) {
+                    return 3;
+                }
+                if (g.textWidth(named(j, i) + "  " + below(j, i)) > room) {
+                    lines = 2;
+                }
+            }
+        }
+        return lines;
+    }
+
+    /** An entry's name and its value at t*. */
+    private String named(int j, int i) {
+        return Pyramid.name(j, i) + " " + values.valueText(j, i);
+    }
+
+    /** Under an entry: its blend weight s; in the bottom row, the constraint's t, so that every P_i is read with its t_i. */
+    private String below(int j, int i) {
+        return j > 0 ? "s " + values.blendText(j, i) : "t " + values.nodeText(i);
+    }
+
+    private static float rowHeight(int lines) {
+        return lines * LINE + ROW_GAP;
+    }
+
     /** A title of two lines, the rows shown, two lines of weights. */
     @Override
     public float height(PGraphics g, float width) {
-        return MARGIN + 2 * LINE + rows() * (3 * LINE + ROW_GAP) + 2 * LINE + MARGIN;
+        return MARGIN + 2 * LINE + rows() * rowHeight(cellLines(g, width)) + 2 * LINE + MARGIN;
     }
 
     @Override
@@ -71,18 +107,20 @@ final class PyramidPanel implements Panel {
                 + ShortNumbers.decimal(values.weightSum()), width - 2 * MARGIN), left + MARGIN, top + MARGIN + LINE);
 
         int rows = rows();
+        int lines = cellLines(g, width);
+        g.textFont(SMALL);
         int lowest = lowestRow(n, level, rows);
         int highest = lowest + rows - 1;
         float rowsTop = top + MARGIN + 2 * LINE;
         g.textAlign(PConstants.CENTER, PConstants.TOP);
         for (int j = highest; j >= lowest; j--) {
-            float y = rowsTop + (highest - j) * (3 * LINE + ROW_GAP);
+            float y = rowsTop + (highest - j) * rowHeight(lines);
             for (int i = 0; i + j < n; i++) {
                 float x = left + MARGIN + slot * (i + j / 2f + 0.5f);
-                cell(g, j, i, x, y, slot, textColour(j, n), j == level);
+                cell(g, j, i, x, y, slot, lines, textColour(j, n), j == level);
             }
         }
-        float weightsTop = rowsTop + rows * (3 * LINE + ROW_GAP);
+        float weightsTop = rowsTop + rows * rowHeight(lines);
         g.fill(0);
         for (int i = 0; i < n; i++) {
             float x = left + MARGIN + slot * (i + 0.5f);
@@ -100,23 +138,27 @@ final class PyramidPanel implements Panel {
         return j == level - 1 ? BELOW_TEXT : 0xFF000000;
     }
 
-    /**
-     * One entry: its name, its value at t*, and its blend weight s; in the bottom row, the
-     * constraint's own t in place of s, so that every P_i is read with its t_i.
-     */
-    private void cell(PGraphics g, int j, int i, float x, float y, float slot, int colour, boolean chosen) {
+    /** One entry, on one line or three: its name, its value at t*, and what {@link #below} says. */
+    private void cell(PGraphics g, int j, int i, float x, float y, float slot, int lines, int colour,
+            boolean chosen) {
         if (chosen) {
             int shade = PyramidCurves.shade(i);
             g.stroke(shade);
             g.strokeWeight(1.5f);
             g.fill(shade & 0x00FFFFFF | CELL_TINT_ALPHA << 24);
-            g.rect(x - slot / 2 + 2, y - 1, slot - 4, 3 * LINE + 1, 3);
+            g.rect(x - slot / 2 + 2, y - 1, slot - 4, lines * LINE + 1, 3);
             g.noStroke();
         }
         g.fill(colour);
+        if (lines < 3) {
+            g.text(lines == 1 ? named(j, i) + "  " + below(j, i) : named(j, i), x, y);
+            if (lines == 2) {
+                g.text(below(j, i), x, y + LINE);
+            }
+            return;
+        }
         g.text(TextFit.shorten(g, Pyramid.name(j, i), slot - 4), x, y);
         g.text(TextFit.shorten(g, values.valueText(j, i), slot - 4), x, y + LINE);
-        String below = j > 0 ? "s " + values.blendText(j, i) : "t " + values.nodeText(i);
-        g.text(TextFit.shorten(g, below, slot - 4), x, y + 2 * LINE);
+        g.text(TextFit.shorten(g, below(j, i), slot - 4), x, y + 2 * LINE);
     }
 }

@@ -59,7 +59,8 @@ class CurveSchemesWindowTest {
                     if (!clear(model, scheme, points[k], x, y)) {
                         continue;
                     }
-                    assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), x, y, 2,
+                    int[] at = RealWindow.inPicture(data, points[k][0], points[k][1]);
+                    assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), at[0], at[1], 2,
                             SubdivisionCurveView.colour(scheme), Pixels.TOLERANCE), scheme + " at sample " + k);
                     checked++;
                 }
@@ -68,10 +69,9 @@ class CurveSchemesWindowTest {
         }
     }
 
-    /** In the window's drawing area, off the disks, the legend and every other curve. */
+    /** In the stage's drawing area, off the disks and every other curve (the legend is in the band below). */
     private static boolean clear(SubdivisionCurve model, Scheme scheme, double[] p, int x, int y) {
-        if (y < Header.TOP_BAND + 10 || y > 500 || x < 10 || x > Sketch.SIZE - 10
-                || y < CurveLegend.TOP + 4 * CurveLegend.LINE && x > Sketch.SIZE / 2) {
+        if (y < Header.TOP_BAND + 10 || y > 500 || x < 10 || x > Sketch.SIZE - 10) {
             return false;
         }
         for (int[] c : CLICKS) {

@@ -94,7 +94,7 @@ class HeaderLayoutTest {
         PGraphics g = Offscreen.canvas();
         g.beginDraw();
         g.background(255);
-        new Header(data.toFile(), Offscreen.APPLET, Offscreen.FONTS).draw(g, 2, 3, view, notice);
+        new Header(data.toFile(), Offscreen.APPLET, Offscreen.FONTS).draw(g, 2, 3, view, Header.messages(view.mode().message(), notice));
         g.endDraw();
         g.loadPixels();
         return g;

@@ -93,7 +93,7 @@ class HeaderTest {
         for (String notice : new String[] {"", "snapped pictures/P000.jpg and P000.json"}) {
             g.beginDraw();
             g.background(255);
-            header().draw(g, 0, 3, new FunctionPlotView(plot, Offscreen.FONTS), notice);
+            header().draw(g, 0, 3, new FunctionPlotView(plot, Offscreen.FONTS), Header.messages(plot.message(), notice));
             g.endDraw();
             g.loadPixels();
             assertEquals(notice.isEmpty() ? 0 : 1, rowsWithMessageColour(g, 520, 554), "one line for the notice");
@@ -101,7 +101,8 @@ class HeaderTest {
         plot.key('9', 0, 0);
         g.beginDraw();
         g.background(255);
-        header().draw(g, 0, 3, new FunctionPlotView(plot, Offscreen.FONTS), "snapped pictures/P000.jpg");
+        header().draw(g, 0, 3, new FunctionPlotView(plot, Offscreen.FONTS), Header.messages(plot.message(),
+                "snapped pictures/P000.jpg"));
         g.endDraw();
         g.loadPixels();
         assertEquals(2, rowsWithMessageColour(g, 500, 554), "the mode's message and the notice, a line each");

@@ -50,6 +50,42 @@ final class Offscreen {
         return g;
     }
 
+    /** The header of the shipped data/, as the window shows it. */
+    static final Header HEADER = new Header(new java.io.File("data"), APPLET, FONTS);
+
+    /** A whole frame of a window {@code width} x {@code height}, as the sketch draws it, with no message; pixels loaded. */
+    static PGraphics frame(View view, int width, int height) {
+        return frame(view, width, height, "", java.util.List.of());
+    }
+
+    /** A whole frame with these messages and lesson panels; pixels loaded. */
+    static PGraphics frame(View view, int width, int height, String messages, java.util.List<Panel> lesson) {
+        PGraphicsJava2D g = new PGraphicsJava2D();
+        g.setParent(APPLET);
+        g.setPrimary(false);
+        g.setSize(width, height);
+        Frame frame = new Frame(HEADER, FONTS);
+        Frame.Content content = new Frame.Content(view, 0, 3, messages, lesson);
+        g.beginDraw();
+        frame.draw(g, frame.layout(g, content), content);
+        g.endDraw();
+        g.loadPixels();
+        return g;
+    }
+
+    /** The layout that {@link #frame} draws for this view and window. */
+    static lagrange.window.Layout layout(View view, int width, int height) {
+        PGraphicsJava2D g = new PGraphicsJava2D();
+        g.setParent(APPLET);
+        g.setPrimary(false);
+        g.setSize(width, height);
+        g.beginDraw();
+        lagrange.window.Layout layout = new Frame(HEADER, FONTS).layout(g,
+                new Frame.Content(view, 0, 3, "", java.util.List.of()));
+        g.endDraw();
+        return layout;
+    }
+
     static int pixel(PGraphics g, int x, int y) {
         return g.pixels[y * g.width + x];
     }

@@ -36,10 +36,7 @@ class PyramidViewTest {
         return plot;
     }
 
-    /**
-     * Each run is checked where the panel leaves it in the clear: once with the panel above
-     * (point 0, low, selected) and once below (point 2, high, selected).
-     */
+    /** Each run is checked over the whole area: the panel is in the column, off the stage. */
     @ParameterizedTest
     @ValueSource(ints = {1, 2, 3})
     void theChosenLevelsCurvesPassThroughTheirPolynomialsPixelsInTheirShades(int level) {
@@ -49,10 +46,8 @@ class PyramidViewTest {
         for (char selected : new char[] {'0', '2'}) {
             plot.key(selected, 0, 0);
             PGraphics g = Offscreen.render(new FunctionPlotView(plot, Offscreen.FONTS));
-            boolean above = pyramid.panelAbove(plot.selected());
-            assertEquals(selected == '0', above);
-            double top = above ? plot.area().top() + PyramidPanel.height(5) : plot.area().top();
-            double bottom = above ? plot.area().bottom() : panelBottom(plot) - PyramidPanel.height(5);
+            double top = plot.area().top();
+            double bottom = plot.area().bottom();
             for (int i = 0; i + level < 5; i++) {
                 double[] run = pyramid.curve(level, i);
                 for (int x = 2; x < 598; x++) {
@@ -86,9 +81,8 @@ class PyramidViewTest {
         if (Math.abs(x - pyramid.probe()) < 2 * CLEARANCE || Math.abs(plot.curve()[x] - y) < upright) {
             return false;
         }
-        // the "t* = ..." label's opaque box, 16 px high, at one end of the probe
-        boolean nearAnEnd = y < plot.area().top() + 20 || y > panelBottom(plot) - 20;
-        if (nearAnEnd && Math.abs(x - pyramid.probe()) < 40) {
+        // the "t* = ..." label's opaque box, 16 px high, at the top of the probe
+        if (y < plot.area().top() + 20 && Math.abs(x - pyramid.probe()) < 40) {
             return false;
         }
         for (int i = run + 1; i + level < 5; i++) {
@@ -132,36 +126,12 @@ class PyramidViewTest {
         FunctionPlot plot = shown(1);
         plot.arrow(Arrow.RIGHT);
         PGraphics g = Offscreen.render(new FunctionPlotView(plot, Offscreen.FONTS));
-        // above the panel, between the curves, below the "t* = " label
+        // between the curves, below the "t* = " label
         for (int y = (int) plot.area().top() + 16; y < plot.area().top() + 76; y += 10) {
             assertTrue(Pixels.close(Offscreen.pixel(g, 301, y), PyramidCurves.PROBE_COLOUR, Pixels.LOSSLESS_TOLERANCE),
                     "probe at y = " + y);
             assertTrue(Pixels.close(Offscreen.pixel(g, 305, y), 0xFFFFFFFF, 0), "only one column wide, at " + y);
         }
-    }
-
-    @Test
-    void thePanelStandsClearOfTheDraggedPoint() {
-        FunctionPlot plot = shown(2);
-        plot.press(200, 200);
-        plot.drag(200, 150);
-        PGraphics g = Offscreen.render(new FunctionPlotView(plot, Offscreen.FONTS));
-        assertFalse(plot.pyramid().panelAbove(plot.selected()), "point 2 is above the middle");
-        int panelTop = (int) (panelBottom(plot) - PyramidPanel.height(5));
-        assertTrue(darkPixels(g, panelTop) > 50, "the panel's title line, below");
-        assertEquals(0, darkPixels(g, (int) plot.area().top()), "no panel above");
-        assertTrue(Pixels.close(Offscreen.pixel(g, 200 + 6, 150 + 4), 0xFFFFFFFF, 10), "the dragged disk is whole");
-    }
-
-    /** Black text pixels where the panel's first line would be, were the panel's top at {@code top}. */
-    private static int darkPixels(PGraphics g, int top) {
-        int dark = 0;
-        for (int y = top; y < top + 20; y++) {
-            for (int x = 6; x < 150; x++) {
-                dark += Pixels.close(Offscreen.pixel(g, x, y), 0xFF000000, 80) ? 1 : 0;
-            }
-        }
-        return dark;
     }
 
     @Test

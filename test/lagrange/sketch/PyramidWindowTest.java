@@ -46,12 +46,13 @@ class PyramidWindowTest {
                 assertEquals(weights[i], data.getJSONArray("weights").getDouble(i), 0);
             }
 
-            // the probe's line at x = 301 above the panel, and the apex's red dot on the curve
-            assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), 301, 160, 1,
+            // the probe's line at t* = 301, and the apex's red dot on the curve, where the picture's view puts them
+            int[] probe = RealWindow.inPicture(data, 301, 160);
+            assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), probe[0], probe[1], 1,
                     PyramidCurves.PROBE_COLOUR, Pixels.TOLERANCE), "the probe at t* = 301");
-            int apex = (int) Math.round(expected[n - 1][0]);
-            assertTrue(Pixels.close(image.getRGB(301, apex - 3), FunctionPlotView.RECURSIVE_COLOUR, Pixels.TOLERANCE)
-                    && Pixels.close(image.getRGB(301, apex + 3), FunctionPlotView.RECURSIVE_COLOUR, Pixels.TOLERANCE),
+            int[] apex = RealWindow.inPicture(data, 301, expected[n - 1][0]);
+            assertTrue(Pixels.close(image.getRGB(apex[0], apex[1] - 2), FunctionPlotView.RECURSIVE_COLOUR, Pixels.TOLERANCE)
+                    && Pixels.close(image.getRGB(apex[0], apex[1] + 2), FunctionPlotView.RECURSIVE_COLOUR, Pixels.TOLERANCE),
                     "the apex's dot at P(t*)");
         }
     }

@@ -147,6 +147,14 @@ final class RealWindow implements AutoCloseable {
         }
     }
 
+    /** Where stage point (x, y) lies in a snapshot's picture: its JSON's "view" says. */
+    static int[] inPicture(JSONObject data, double x, double y) {
+        JSONObject view = data.getJSONObject("view");
+        double scale = view.getDouble("scale");
+        return new int[] {(int) Math.round(view.getDouble("x") + scale * x),
+            (int) Math.round(view.getDouble("y") + scale * y)};
+    }
+
     static BufferedImage image(Path file) throws IOException {
         BufferedImage image = ImageIO.read(file.toFile());
         assertTrue(image != null, file + " is no image");

@@ -17,6 +17,8 @@ import processing.data.JSONObject;
 
 class SnapshotsTest {
 
+    private static final lagrange.window.Layout DEFAULT = lagrange.window.Layout.of(600, 600, 0);
+
     @TempDir
     Path folder;
 
@@ -28,8 +30,8 @@ class SnapshotsTest {
     void snapsArePictureAndDataNumberedOnePastTheHighest() throws Exception {
         Path pictures = folder.resolve("pictures");
         Snapshots snapshots = new Snapshots(pictures.toFile());
-        assertEquals("snapped pictures/P000.jpg and P000.json", snapshots.snap(frame, data));
-        assertEquals("snapped pictures/P001.jpg and P001.json", snapshots.snap(frame, data));
+        assertEquals("snapped pictures/P000.jpg and P000.json", snapshots.snap(frame, data, DEFAULT, 1));
+        assertEquals("snapped pictures/P001.jpg and P001.json", snapshots.snap(frame, data, DEFAULT, 1));
         BufferedImage picture = ImageIO.read(pictures.resolve("P001.jpg").toFile());
         assertEquals(Sketch.SIZE, picture.getWidth());
         assertEquals(5, JSONObject.parse(Files.readString(pictures.resolve("P001.json"))).getInt("n"));
@@ -41,7 +43,7 @@ class SnapshotsTest {
         Path pictures = Files.createDirectories(folder.resolve("pictures"));
         Files.write(pictures.resolve("P006.json"), earlier);
         Files.write(pictures.resolve("P002.jpg"), earlier);
-        assertEquals("snapped pictures/P007.jpg and P007.json", new Snapshots(pictures.toFile()).snap(frame, data));
+        assertEquals("snapped pictures/P007.jpg and P007.json", new Snapshots(pictures.toFile()).snap(frame, data, DEFAULT, 1));
         assertArrayEquals(earlier, Files.readAllBytes(pictures.resolve("P006.json")));
         assertArrayEquals(earlier, Files.readAllBytes(pictures.resolve("P002.jpg")));
     }
@@ -49,9 +51,9 @@ class SnapshotsTest {
     @Test
     void aFolderThatCannotBeMadeIsReportedNotThrown() throws Exception {
         File blocker = Files.writeString(folder.resolve("a-file"), "not a folder").toFile();
-        String message = new Snapshots(new File(blocker, "pictures")).snap(frame, data);
+        String message = new Snapshots(new File(blocker, "pictures")).snap(frame, data, DEFAULT, 1);
         assertTrue(message.startsWith("cannot snap"), message);
-        message = new Snapshots(blocker).snap(frame, data);
+        message = new Snapshots(blocker).snap(frame, data, DEFAULT, 1);
         assertTrue(message.startsWith("cannot snap"), message);
     }
 }

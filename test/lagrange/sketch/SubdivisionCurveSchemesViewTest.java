@@ -64,8 +64,9 @@ class SubdivisionCurveSchemesViewTest {
         return false;
     }
 
+    /** The legend is in the column, off the stage: it covers no curve. */
     private static boolean inLegend(int x, int y) {
-        return y < CurveLegend.TOP + 4 * CurveLegend.LINE && x > Sketch.SIZE / 2;
+        return false;
     }
 
     private static boolean nearAnother(Curves curves, Scheme scheme, double[] p) {
@@ -144,13 +145,21 @@ class SubdivisionCurveSchemesViewTest {
         SubdivisionCurve curve = curveThrough(CLICKS, "jg]]");
         assertEquals(java.util.List.of("Neville subdivision, chordal t", "J-spline s = 1: cubic B-spline",
                 "global polynomial, chordal t"), CurveLegend.labels(curve.settings()));
-        PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
-        Scheme[] order = Scheme.values();
-        for (int line = 0; line < order.length; line++) {
-            int colour = SubdivisionCurveView.colour(order[line]);
-            int y = CurveLegend.TOP + CurveLegend.LINE * line + CurveLegend.LINE / 2 + 3;
-            assertTrue(colourInRow(g, y, Sketch.SIZE / 2, Sketch.SIZE - CurveLegend.RIGHT_MARGIN, colour) > 20,
-                    "legend line " + line + " in the colour of " + order[line]);
+        // in the band below the stage of the square window, and in the column of a wide one
+        for (int[] window : new int[][] {{600, 600}, {1280, 720}}) {
+            SubdivisionCurveView view = new SubdivisionCurveView(curve, Offscreen.FONTS);
+            PGraphics g = Offscreen.frame(view, window[0], window[1]);
+            lagrange.window.Layout layout = Offscreen.layout(view, window[0], window[1]);
+            Scheme[] order = Scheme.values();
+            for (int line = 0; line < order.length; line++) {
+                int colour = SubdivisionCurveView.colour(order[line]);
+                double columnY = Column.GAP + CurveLegend.LINE * line + CurveLegend.LINE / 2.0 + 3;
+                int y = (int) Math.round(layout.columnY() + layout.columnScale() * columnY);
+                int left = (int) layout.columnX();
+                int right = (int) (layout.columnX() + layout.columnScale() * layout.columnWidth());
+                assertTrue(colourInRow(g, y, left, right, colour) > 20, "legend line " + line + " in the colour of "
+                        + order[line] + " in a window of " + window[0] + " x " + window[1]);
+            }
         }
         curve.key('u', 0, 0);
         curve.key('g', 0, 0);
@@ -163,9 +172,10 @@ class SubdivisionCurveSchemesViewTest {
     @Test
     void withFewerThanTwoPointsThereIsNoLegend() {
         SubdivisionCurve curve = curveThrough(new int[][] {{100, 400}}, "jg");
-        PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
-        int y = CurveLegend.TOP + CurveLegend.LINE / 2 + 3;
-        assertEquals(0, colourInRow(g, y, 0, Sketch.SIZE, SubdivisionCurveView.CURVE_COLOUR));
+        assertEquals(java.util.List.of(), new SubdivisionCurveView(curve, Offscreen.FONTS).panels(true));
+        curve.press(300, 300);
+        curve.release();
+        assertEquals(1, new SubdivisionCurveView(curve, Offscreen.FONTS).panels(true).size(), "two points: a legend");
     }
 
     private static int colourInRows(PGraphics g, int fromY, int toY, int colour) {
