@@ -83,7 +83,7 @@ public final class FunctionPlot implements Mode {
     @Override
     public String help() {
         return "drag: move a point   0-9: select   r / i: recursive / iterative   , / .: fewer / more points\n"
-                + "v: Neville's pyramid   LEFT / RIGHT: its t*   UP / DOWN: its level   (. adds at the mouse)";
+                + "v: Neville's pyramid   t: hold t*   LEFT / RIGHT: t*   UP / DOWN: level   (. adds at the mouse)";
     }
 
     @Override
@@ -117,6 +117,12 @@ public final class FunctionPlot implements Mode {
             curve.edited();
         } else if (key == 'v') {
             pyramid.toggle();
+        } else if (key == 't' || key == 'T') {
+            if (pyramid.isShown()) {
+                pyramid.toggleHold();
+            } else {
+                notice = "t holds the probe t* of Neville's pyramid: press v to show it";
+            }
         } else if (key == ',') {
             if (constraints.n() == 1) {
                 notice = "at least one point: through one point the polynomial is a constant";

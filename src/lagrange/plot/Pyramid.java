@@ -42,6 +42,8 @@ public final class Pyramid {
     void restore(boolean shown, double probe, int level) {
         this.shown = shown;
         this.probe.follow(probe);
+        // a file's t* is what it shows: the pointer, which must enter the window for keys, must not move it
+        this.probe.hold(shown);
         chosenLevel = Math.max(FIRST_LEVEL, level);
     }
 
@@ -56,9 +58,19 @@ public final class Pyramid {
         return top == 0 ? 0 : Math.max(FIRST_LEVEL, Math.min(chosenLevel, top));
     }
 
-    /** The pointer moved to (x, ...) with no button down: the probe follows its x. */
+    /** The pointer moved to (x, ...) with no button down: the probe follows its x, unless held. */
     void hover(double x) {
-        probe.follow(x);
+        probe.hover(x);
+    }
+
+    /** Whether t* is held where it is, deaf to the pointer. */
+    public boolean probeHeld() {
+        return probe.isHeld();
+    }
+
+    /** 't': holds t* where it is, or frees it to follow the pointer again. */
+    void toggleHold() {
+        probe.hold(!probe.isHeld());
     }
 
     /** LEFT / RIGHT step the probe, UP / DOWN the level; returns what to tell the user, or "". */

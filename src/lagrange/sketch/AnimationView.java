@@ -9,6 +9,7 @@ import lagrange.animation.PathSamples;
 import lagrange.animation.Timeline;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
+import lagrange.window.Layout;
 import processing.core.PConstants;
 import processing.core.PGraphics;
 import processing.data.JSONArray;
@@ -63,6 +64,11 @@ final class AnimationView implements View {
 
     @Override
     public void draw(PGraphics g) {
+        // the path and the disks stay in the drawing area: a polynomial that overshoots must not
+        // run under the header, the messages or the timeline's numbers
+        float top = Header.TOP_BAND;
+        float bottom = (float) animation.timeline().y() - TimelineView.BAND_ABOVE;
+        g.clip(0, top, Layout.STAGE, bottom - top);
         drawPath(g, animation.path());
         List<Keyframe> keyframes = animation.keyframes();
         for (int i = 0; i < keyframes.size(); i++) {
@@ -73,6 +79,7 @@ final class AnimationView implements View {
             disk(g, k, KEYFRAME_ALPHA, 1);
         }
         animation.pose().ifPresent(pose -> disk(g, pose, 255, 2.5f));
+        g.clip(0, 0, Layout.STAGE, Layout.STAGE); // the stage's own clip, as the frame set it
         // the numbers last, each on a halo, so that neither the animated disk nor a dark fill hides one
         g.textFont(fonts.text);
         for (int i = 0; i < keyframes.size(); i++) {

@@ -26,6 +26,10 @@ import processing.core.PGraphics;
 final class CurveStroke {
 
     static final float WEIGHT = 3;
+    /** A dash's length and its gap's, in stage units. */
+    static final double DASH = 9;
+    /** Curves closer than this everywhere (a tenth of a stroke) look like one. */
+    static final double SAME = 0.3;
     /** How strongly a faded curve shows its colour over the white: pale, yet there. */
     static final int FADED_ALPHA = 0x50;
 
@@ -58,6 +62,49 @@ final class CurveStroke {
         double[][] curve = curves.points(scheme);
         current.update(curve, curves.step(scheme), curves.version(scheme));
         stroke(g, curve, current, curves.comparing(scheme) ? curves : null, colour);
+    }
+
+    /**
+     * The curve dashed, in full colour: drawn over a curve it lies on (the J-spline at s = 0 with
+     * uniform t is the four-point curve itself), so that both still show. Dashes of
+     * {@link #DASH} units along the curve, gaps as long.
+     */
+    void drawDashed(PGraphics g, Curves curves) {
+        double[][] curve = curves.points(scheme);
+        g.stroke(colour);
+        g.strokeWeight(WEIGHT);
+        g.strokeCap(PConstants.SQUARE);
+        double along = 0;
+        for (int k = 1; k < curve.length; k++) {
+            double[] a = curve[k - 1];
+            double[] b = curve[k];
+            double length = Math.hypot(b[0] - a[0], b[1] - a[1]);
+            double from = 0;
+            while (from < length) {
+                double phase = (along + from) % (2 * DASH);
+                double to = Math.min(length, from + (phase < DASH ? DASH - phase : 2 * DASH - phase));
+                if (phase < DASH && length > 0) {
+                    g.line((float) (a[0] + (b[0] - a[0]) * from / length), (float) (a[1] + (b[1] - a[1]) * from / length),
+                            (float) (a[0] + (b[0] - a[0]) * to / length), (float) (a[1] + (b[1] - a[1]) * to / length));
+                }
+                from = to;
+            }
+            along += length;
+        }
+        g.strokeCap(PConstants.ROUND);
+    }
+
+    /** Whether two curves lie on each other: as many points, none apart by more than {@link #SAME}. */
+    static boolean coincide(double[][] a, double[][] b) {
+        if (a.length != b.length || a.length == 0) {
+            return false;
+        }
+        for (int k = 0; k < a.length; k++) {
+            if (Math.abs(a[k][0] - b[k][0]) > SAME || Math.abs(a[k][1] - b[k][1]) > SAME) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** The curve as it was at the held point's press, faded, whole. */

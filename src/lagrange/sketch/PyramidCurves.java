@@ -83,7 +83,7 @@ final class PyramidCurves {
         g.stroke(PROBE_COLOUR);
         g.strokeWeight(1.5f);
         g.line(x, top, x, bottom);
-        String label = "t* = " + lagrange.plot.ShortNumbers.decimal(pyramid.probe());
+        String label = "t* = " + lagrange.plot.ShortNumbers.decimal(pyramid.probe()) + (pyramid.probeHeld() ? ", held" : "");
         float width = g.textWidth(label) + 6;
         float left = Math.max(0, Math.min(x - width / 2, Layout.STAGE - width));
         float y = labelBelow ? bottom - 16 : top;

@@ -71,10 +71,25 @@ final class SubdivisionCurveView implements View {
                 strokes.get(scheme).draw(g, curves);
             }
         }
+        drawHiddenCurvesDashed(g, curves);
 
         g.textFont(fonts.text);
         for (int i = 0; i < curve.size(); i++) {
             NumberedDisk.draw(g, curve.x(i), curve.y(i), i);
+        }
+    }
+
+    /** A curve that lies exactly on one drawn over it, dashed over that one, so that it still shows. */
+    private void drawHiddenCurvesDashed(PGraphics g, Curves curves) {
+        for (int under = 0; under < DRAWING_ORDER.length; under++) {
+            for (int over = under + 1; over < DRAWING_ORDER.length; over++) {
+                Scheme hidden = DRAWING_ORDER[under];
+                Scheme top = DRAWING_ORDER[over];
+                if (curve.settings().shows(hidden) && curve.settings().shows(top)
+                        && CurveStroke.coincide(curves.points(hidden), curves.points(top))) {
+                    strokes.get(hidden).drawDashed(g, curves);
+                }
+            }
         }
     }
 
