@@ -56,9 +56,10 @@ public final class AnimationModel implements Mode {
     }
 
     /**
-     * Opens a saved animation: its keyframes by the track's rules ({@link KeyframeTrack#restore}),
-     * its scheme, playing state, selection and time (clamped into the keyframes' times, as after
-     * any edit). Returns "" or what was refused; a refused state changes nothing.
+     * Opens a saved animation: its keyframes by the track's rules ({@link KeyframeTrack#restore}:
+     * a centre on the stage but outside the area is moved in, and {@link #message()} says so),
+     * its scheme, playing state, selection and time, which must lie within the keyframes' times.
+     * Returns "" or what was refused; a refused state changes nothing.
      */
     public String restore(AnimationState state) {
         return editor.restore(state);

@@ -2,6 +2,8 @@ package lagrange.animation;
 
 import java.util.function.Supplier;
 import lagrange.mode.Grab;
+import lagrange.mode.Placement;
+import lagrange.mode.Words;
 
 /**
  * What the animation's keys and clicks do to its keyframes: the selection, the edits of the
@@ -34,10 +36,18 @@ final class KeyframeEditor {
             return "selected is " + state.selected() + ": it must be a keyframe, 0 to "
                     + (state.keyframes().size() - 1) + ", or none";
         }
-        String refused = track.restore(state.keyframes());
+        // the earliest and the latest time, whether or not the keyframes are in order (the track checks that)
+        double first = state.keyframes().stream().mapToDouble(Keyframe::time).min().orElse(0);
+        double last = state.keyframes().stream().mapToDouble(Keyframe::time).max().orElse(0);
+        if (!(state.time() >= first && state.time() <= last)) {
+            return "time is " + Words.number(state.time()) + " s: the current time lies within the keyframes' times, "
+                    + Words.number(first) + " to " + Words.number(last) + " s";
+        }
+        Placement placement = new Placement(track.area(), "keyframes");
+        String refused = track.restore(state.keyframes(), placement);
         if (refused.isEmpty()) {
             grab.end();
-            refusal = "";
+            refusal = placement.note(); // a centre moved in is said, as a refusal is, until the next action
             selected = state.selected();
             if (animation.scheme() != state.scheme()) {
                 animation.toggleScheme();

@@ -3,6 +3,8 @@ package lagrange.animation;
 import java.util.ArrayList;
 import java.util.List;
 import lagrange.mode.Area;
+import lagrange.mode.Placement;
+import lagrange.mode.Words;
 
 /**
  * The user's keyframes and the rules they keep: at most {@link #MAX_KEYFRAMES}, every one
@@ -39,23 +41,28 @@ public final class KeyframeTrack {
     }
 
     /**
-     * Replaces every keyframe by these, centres clamped into the area; or says why not and
-     * changes nothing: more than {@link #MAX_KEYFRAMES}, a centre a click could not have placed
-     * (outside the area grown by {@link KeyframeStyle#DEFAULT_RADIUS}), a radius below
-     * {@link #MIN_RADIUS}, a channel outside 0..255, or times not on the grid, below 0 or not
-     * strictly increasing.
+     * Replaces every keyframe by these; or says why not and changes nothing: more than
+     * {@link #MAX_KEYFRAMES}, a centre off the stage, a radius outside
+     * {@link #MIN_RADIUS}..{@link #maxRadius}, a channel outside 0..255, or times not on the
+     * grid, below 0 or not strictly increasing. A centre on the stage but outside the area is
+     * moved in, and {@code placement} records it, to be said.
      */
-    public String restore(List<Keyframe> newKeyframes) {
+    public String restore(List<Keyframe> newKeyframes, Placement placement) {
         if (newKeyframes.size() > MAX_KEYFRAMES) {
             return "at most " + MAX_KEYFRAMES + " keyframes, not " + newKeyframes.size();
         }
         List<Keyframe> restored = new ArrayList<>();
         for (Keyframe k : newKeyframes) {
-            String refused = refusal(restored.size(), k, restored.isEmpty() ? null : restored.get(restored.size() - 1));
+            int i = restored.size();
+            String refused = placement.refusal(i, k.x(), k.y());
+            if (refused.isEmpty()) {
+                refused = refusal(i, k, i == 0 ? null : newKeyframes.get(i - 1));
+            }
             if (!refused.isEmpty()) {
                 return refused;
             }
-            restored.add(k.withPosition(area.clampX(k.x()), area.clampY(k.y())));
+            double[] centre = placement.place(i, k.x(), k.y());
+            restored.add(k.withPosition(centre[0], centre[1]));
         }
         keyframes.clear();
         keyframes.addAll(restored);
@@ -64,26 +71,30 @@ public final class KeyframeTrack {
 
     /** Why keyframe i, after {@code previous} (null for the first), breaks a rule; or "". */
     private String refusal(int i, Keyframe k, Keyframe previous) {
-        if (!area.contains(k.x(), k.y(), KeyframeStyle.DEFAULT_RADIUS)) {
-            return "keyframe " + i + " at (" + k.x() + ", " + k.y() + ") is far off the window";
-        }
-        if (!(k.radius() >= MIN_RADIUS)) {
-            return "keyframe " + i + " has radius " + k.radius() + ": at least " + MIN_RADIUS;
+        String field = "keyframes[" + i + "]";
+        if (!(k.radius() >= MIN_RADIUS && k.radius() <= maxRadius())) {
+            return field + ".radius is " + Words.number(k.radius()) + ": a keyframe's radius is " + Words.number(MIN_RADIUS)
+                    + " to " + Words.number(maxRadius()) + " pixels";
         }
         try {
             Keyframe.userMade(k.time(), k.x(), k.y(), k.radius(), k.red(), k.green(), k.blue(), k.angle());
         } catch (IllegalArgumentException channel) {
-            return "keyframe " + i + ": " + channel.getMessage();
+            return field + ": " + channel.getMessage();
         }
         if (k.time() < 0 || onGrid(k.time()) != k.time()) {
-            return "keyframe " + i + " at " + k.time() + " s: times are at or after 0, on a grid of "
+            return field + ".time is " + Words.number(k.time()) + " s: times are at or after 0, on a grid of "
                     + 1.0 / STEPS_PER_SECOND + " s";
         }
         if (previous != null && !(k.time() > previous.time())) {
-            return "keyframe " + i + " at " + k.time() + " s is not after keyframe " + (i - 1) + " at "
-                    + previous.time() + " s: times stay distinct and in order";
+            return field + ".time is " + Words.number(k.time()) + " s, not after keyframe " + (i - 1) + " at "
+                    + Words.number(previous.time()) + " s: times stay distinct and in order";
         }
         return "";
+    }
+
+    /** The area the keyframes' centres stay in. */
+    public Area area() {
+        return area;
     }
 
     /** A snapshot of the keyframes in time order (unmodifiable). */

@@ -15,14 +15,14 @@ public final class CurveSettings {
     /** The least and the most s, in quarters: -1 and 3 (beyond them J_s only wiggles or shrinks). */
     static final int MIN_QUARTERS = -4;
     static final int MAX_QUARTERS = 12;
+    private static final double QUARTERS_PER_UNIT = 4;
+    static final double MIN_S = MIN_QUARTERS / QUARTERS_PER_UNIT;
+    static final double MAX_S = MAX_QUARTERS / QUARTERS_PER_UNIT;
     /** J_0.5, Rossignac's own compromise between passing through the points and smoothing them. */
-    private static final int DEFAULT_QUARTERS = 2;
-    private static final double QUARTER = 1.0 / 4;
-    static final double MIN_S = MIN_QUARTERS * QUARTER;
-    static final double MAX_S = MAX_QUARTERS * QUARTER;
+    private static final double DEFAULT_S = 0.5;
 
     private Parametrization parametrization = Parametrization.CHORDAL;
-    private int quarters = DEFAULT_QUARTERS;
+    private double s = DEFAULT_S;
     private final Set<Scheme> shown = EnumSet.of(Scheme.LECTURE);
 
     public Parametrization parametrization() {
@@ -38,28 +38,39 @@ public final class CurveSettings {
         };
     }
 
-    /** The J-spline's s, from -1 to 3 in steps of 1/4. */
+    /** The J-spline's s, from -1 to 3. */
     public double s() {
-        return quarters * QUARTER;
-    }
-
-    /** Moves s by {@code steps} quarters; returns false, leaving s, if that would leave -1..3. */
-    boolean stepS(int steps) {
-        int wanted = quarters + steps;
-        if (wanted < MIN_QUARTERS || wanted > MAX_QUARTERS) {
-            return false;
-        }
-        quarters = wanted;
-        return true;
+        return s;
     }
 
     /**
-     * As a file left them: the t-values, s (to the nearest quarter within -1..3, as '[' and ']'
-     * keep it), and which of the J-spline and the global polynomial are shown.
+     * Moves s to the next quarter above (+1) or below (-1) it: 0.5 to 0.75, 0.33 to 0.5 or 0.25.
+     * Returns false, leaving s, if that would leave -1..3.
+     */
+    boolean stepS(int direction) {
+        double quarters = s * QUARTERS_PER_UNIT;
+        double wanted = (direction > 0 ? Math.floor(quarters) + 1 : Math.ceil(quarters) - 1) / QUARTERS_PER_UNIT;
+        if (wanted < MIN_S || wanted > MAX_S) {
+            return false;
+        }
+        s = wanted;
+        return true;
+    }
+
+    /** Why a file's s cannot be drawn, or "" when it lies in -1..3. */
+    static String refusal(double s) {
+        return s >= MIN_S && s <= MAX_S ? ""
+                : "jSpline.s is " + format(s) + ": the J-spline is drawn for s from " + format(MIN_S) + " to "
+                        + format(MAX_S);
+    }
+
+    /**
+     * As a file left them: the t-values, s (as it is: see {@link #refusal}), and which of the
+     * J-spline and the global polynomial are shown.
      */
     void restore(Parametrization parametrization, double s, boolean jSplineShown, boolean globalShown) {
         this.parametrization = parametrization;
-        quarters = (int) Math.max(MIN_QUARTERS, Math.min(Math.round(s / QUARTER), MAX_QUARTERS));
+        this.s = s;
         shown.retainAll(EnumSet.of(Scheme.LECTURE));
         if (jSplineShown) {
             shown.add(Scheme.J_SPLINE);
@@ -105,6 +116,6 @@ public final class CurveSettings {
 
     /** s as the window writes it: "0.5", "-1", "2.75". */
     public static String format(double s) {
-        return s == Math.rint(s) ? Long.toString((long) s) : Double.toString(s);
+        return lagrange.mode.Words.number(s);
     }
 }

@@ -7,6 +7,7 @@ import lagrange.Subdivision;
 import lagrange.mode.Area;
 import lagrange.mode.Grab;
 import lagrange.mode.Mode;
+import lagrange.mode.Placement;
 
 /**
  * Part B of the lecture: points the user clicks, in order, and the smooth curve through them
@@ -47,9 +48,10 @@ public final class SubdivisionCurve implements Mode {
     }
 
     /**
-     * Opens a saved curve: its points and level, by the curve's own rules (a point that a click
-     * could not have added, outside the area grown by {@link #GRAB_RADIUS}, is refused; the rest
-     * are clamped in; the level stays in 0..{@link Subdivision#MAX_LEVELS}). Returns "" or what
+     * Opens a saved curve: its points, level and schemes, as the file gives them where the curve
+     * can show them: a point off the stage is refused, one on the stage but outside the area is
+     * moved in and {@link #message()} says so ({@link Placement}); a level outside
+     * 0..{@link Subdivision#MAX_LEVELS} or an s outside -1..3 is refused. Returns "" or what
      * was refused; a refused state changes nothing. It applies what this curve holds; the
      * state's parametrization, J-spline and global curve are for the schemes that draw them.
      */
@@ -58,11 +60,13 @@ public final class SubdivisionCurve implements Mode {
             return "levels is " + state.levels() + ": the level of subdivision stays between 0 and "
                     + Subdivision.MAX_LEVELS;
         }
-        for (int i = 0; i < state.points().size(); i++) {
-            CurveState.Point p = state.points().get(i);
-            if (!area.contains(p.x(), p.y(), GRAB_RADIUS)) {
-                return "point " + i + " at (" + p.x() + ", " + p.y() + ") is far off the window";
-            }
+        String refused = state.jSpline().map(j -> CurveSettings.refusal(j.s())).orElse("");
+        Placement placement = new Placement(area, "points");
+        for (int i = 0; i < state.points().size() && refused.isEmpty(); i++) {
+            refused = placement.refusal(i, state.points().get(i).x(), state.points().get(i).y());
+        }
+        if (!refused.isEmpty()) {
+            return refused;
         }
         levels = state.levels();
         curves.levelsChanged(levels);
@@ -72,9 +76,11 @@ public final class SubdivisionCurve implements Mode {
         // last: an edit makes every curve out of date, for the new settings as for the new points
         edit(() -> {
             points.clear();
-            state.points().forEach(p -> points.add(new double[] {area.clampX(p.x()), area.clampY(p.y())}));
+            for (int i = 0; i < state.points().size(); i++) {
+                points.add(placement.place(i, state.points().get(i).x(), state.points().get(i).y()));
+            }
         });
-        notice = "";
+        notice = placement.note();
         return "";
     }
 

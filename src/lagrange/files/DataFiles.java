@@ -10,16 +10,19 @@ import java.nio.file.FileSystems;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Map;
+import java.util.TreeMap;
 import java.util.stream.Stream;
 
 /**
- * Where the sketch's data/ is (author.json, pic.jpg, examples/): the working folder's own when
- * it has one, so a user edits it without touching code; else the defaults built into the
- * program, which the build copies to the classpath's data/. Inside a jar those are copied once
- * to a temporary folder, so that every loader can read them as plain files.
+ * Where the sketch's data (author.json, pic.jpg, examples/) is, file by file: the working
+ * folder's data/ where it holds the file, so a user edits it without touching code; else the
+ * defaults built into the program, which the build copies to the classpath's data/. So a user's
+ * own author.json hides neither the built-in picture nor the examples. Inside a jar the defaults
+ * are copied once to a temporary folder, so that every loader can read them as plain files.
  */
 public final class DataFiles {
 
@@ -28,7 +31,76 @@ public final class DataFiles {
     /** A file every data/ holds, by which the built-in one is found on the classpath. */
     static final String MARKER = "author.json";
 
+    /** The built-in data/, found once: null when the program has none (run from sources unbuilt). */
+    private static File builtIn;
+    private static boolean builtInSought;
+
     private DataFiles() {
+    }
+
+    /** The built-in data/ folder, or null. */
+    static synchronized File builtIn() {
+        if (!builtInSought) {
+            builtIn = builtIn(DataFiles.class.getResource("/" + FOLDER + "/" + MARKER));
+            builtInSought = true;
+        }
+        return builtIn;
+    }
+
+    /**
+     * The file at {@code relative} in the data folder {@code data}: its own when it is there,
+     * else the built-in one when that is, else its own all the same (missing: the window then
+     * names it).
+     */
+    public static File file(File data, String relative) {
+        return file(data, relative, builtIn());
+    }
+
+    static File file(File data, String relative, File builtIn) {
+        File own = new File(data, relative);
+        File fallback = builtIn == null ? null : new File(builtIn, relative);
+        return own.exists() || fallback == null || !fallback.exists() ? own : fallback;
+    }
+
+    /**
+     * The JSON files of the folder {@code relative} of {@code data} and of the built-in one, by
+     * name, the data folder's own where both have a file of that name.
+     */
+    public static List<File> jsonFiles(File data, String relative) {
+        return jsonFiles(data, relative, builtIn());
+    }
+
+    static List<File> jsonFiles(File data, String relative, File builtIn) {
+        Map<String, File> byName = new TreeMap<>();
+        if (builtIn != null) {
+            json(new File(builtIn, relative)).forEach(f -> byName.put(f.getName(), f));
+        }
+        json(new File(data, relative)).forEach(f -> byName.put(f.getName(), f));
+        return List.copyOf(byName.values());
+    }
+
+    private static List<File> json(File folder) {
+        File[] found = folder.listFiles((dir, name) -> name.endsWith(".json"));
+        return found == null ? List.of() : Arrays.stream(found).filter(File::isFile).toList();
+    }
+
+    /**
+     * The file a user named: itself when it exists; else, when its path is relative and starts
+     * with data/, the built-in file of the same path (so {@code java -jar} in an empty folder
+     * opens {@code data/examples/...} as 'o' does); else itself, which then does not exist.
+     */
+    public static File named(File file) {
+        return named(file, builtIn());
+    }
+
+    static File named(File file, File builtIn) {
+        Path path = file.toPath().normalize();
+        if (file.exists() || builtIn == null || path.isAbsolute() || path.getNameCount() < 2
+                || !path.getName(0).toString().equals(FOLDER)) {
+            return file;
+        }
+        File inside = new File(builtIn, path.subpath(1, path.getNameCount()).toString());
+        return inside.exists() ? inside : file;
     }
 
     /**

@@ -22,7 +22,13 @@ public final class OpenOrder {
 
     /** The JSON files of both folders in that order; a missing folder has none. */
     public static List<File> files(File examples, File pictures) {
-        List<File> files = new ArrayList<>(json(examples, Comparator.comparing(File::getName)));
+        return files(json(examples, Comparator.comparing(File::getName)), pictures);
+    }
+
+    /** The given examples by name, then the JSON files of {@code pictures} in that order. */
+    public static List<File> files(List<File> examples, File pictures) {
+        List<File> files = new ArrayList<>(examples);
+        files.sort(Comparator.comparing(File::getName));
         files.addAll(json(pictures, Comparator.comparingLong(OpenOrder::snapshotNumber).reversed()
                 .thenComparing(File::getName)));
         return files;

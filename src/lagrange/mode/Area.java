@@ -20,6 +20,12 @@ public record Area(double left, double top, double right, double bottom) {
         }
     }
 
+    /**
+     * The stage: the 600 x 600 square of window pixels (at the default size) that every mode
+     * draws in and every file's coordinates are in. A point of a file off it was never on a window.
+     */
+    public static final Area STAGE = window(600, 600);
+
     /** All the pixels of a window of the given size. */
     public static Area window(double width, double height) {
         return new Area(0, 0, width - 1, height - 1);
@@ -28,6 +34,11 @@ public record Area(double left, double top, double right, double bottom) {
     /** Whether (x, y) lies inside the area grown by {@code slack} on every side. */
     public boolean contains(double x, double y, double slack) {
         return x >= left - slack && x <= right + slack && y >= top - slack && y <= bottom + slack;
+    }
+
+    /** The area's sides as a refusal writes them: "0..599 x 0..599". */
+    public String describe() {
+        return Words.number(left) + ".." + Words.number(right) + " x " + Words.number(top) + ".." + Words.number(bottom);
     }
 
     public double clampX(double x) {

@@ -2,6 +2,8 @@ package lagrange.plot;
 
 import java.util.Arrays;
 import lagrange.mode.Area;
+import lagrange.mode.Placement;
+import lagrange.mode.Words;
 
 /**
  * The function plot's constraints (t, y) in window pixels: up to {@link #MAX} of them, of which
@@ -33,24 +35,19 @@ final class Constraints {
     }
 
     /**
-     * A point of a file this far outside the area (a disk's radius) is clamped in, as a click
-     * there would be; farther off, it was never on this window, and the file is refused.
+     * Replaces every constraint by these, the first {@code used} in use, each placed by
+     * {@code placement} (moved into the area when it lies on the stage but outside it, which the
+     * placement then says); or says why not and changes nothing: none or more than {@link #MAX},
+     * a point off the stage, two on one t (as '.' refuses), or {@code used} outside 1..count.
      */
-    static final double RESTORE_SLACK = 10;
-
-    /**
-     * Replaces every constraint by these, clamped into the area, the first {@code used} in use;
-     * or says why not and changes nothing: none or more than {@link #MAX}, a point far off the
-     * area, two on one t (as '.' refuses), or {@code used} outside 1..count.
-     */
-    String restore(double[] newTs, double[] newYs, int used) {
+    String restore(double[] newTs, double[] newYs, int used, Placement placement) {
         if (newTs.length < 1 || newTs.length > MAX) {
             return "a plot has 1 to " + MAX + " points (keys 0-9), not " + newTs.length;
         }
         for (int i = 0; i < newTs.length; i++) {
-            if (!area.contains(newTs[i], newYs[i], RESTORE_SLACK)) {
-                return "constraint " + i + " at (" + format(newTs[i]) + ", " + format(newYs[i])
-                        + ") is far off the window";
+            String off = placement.refusal(i, newTs[i], newYs[i]);
+            if (!off.isEmpty()) {
+                return off;
             }
             for (int k = 0; k < i; k++) {
                 if (area.clampX(newTs[k]) == area.clampX(newTs[i])) {
@@ -63,8 +60,9 @@ final class Constraints {
             return "n is " + used + ": it must be 1 to " + newTs.length + ", the number of constraints";
         }
         for (int i = 0; i < newTs.length; i++) {
-            ts[i] = area.clampX(newTs[i]);
-            ys[i] = area.clampY(newYs[i]);
+            double[] placed = placement.place(i, newTs[i], newYs[i]);
+            ts[i] = placed[0];
+            ys[i] = placed[1];
         }
         count = newTs.length;
         n = used;
@@ -187,8 +185,8 @@ final class Constraints {
         return "";
     }
 
-    /** A whole number without ".0", as the window shows pixels. */
+    /** A whole number without ".0", as the window shows pixels; exactly, however large. */
     static String format(double v) {
-        return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
+        return Words.number(v);
     }
 }

@@ -5,6 +5,8 @@ import lagrange.Neville.Method;
 import lagrange.mode.Area;
 import lagrange.mode.Grab;
 import lagrange.mode.Mode;
+import lagrange.mode.Placement;
+import lagrange.mode.Words;
 
 /**
  * Part A of the lecture: constraints (t, y) in window pixels that the user selects and drags, and
@@ -27,6 +29,8 @@ public final class FunctionPlot implements Mode {
     private String notice = "";
 
     private final PlotCurve curve;
+    /** The plot's pixel columns, 0..columns-1: where the probe t* may stand. */
+    private final int columns;
 
     /** A plot over a whole window of the given size in pixels, with the lecture's five constraints. */
     public FunctionPlot(int width, int height) {
@@ -41,6 +45,7 @@ public final class FunctionPlot implements Mode {
         if (columns < 1) {
             throw new IllegalArgumentException("a plot needs at least one column, not " + columns);
         }
+        this.columns = columns;
         constraints = new Constraints(area, LECTURE_TS, LECTURE_YS);
         double[] xs = new double[columns];
         Arrays.setAll(xs, x -> x);
@@ -50,9 +55,11 @@ public final class FunctionPlot implements Mode {
 
     /**
      * Opens a saved plot: its constraints, n, selection, method and pyramid view (shown, probe,
-     * level; off when the state has none), by the plot's own rules ({@link Constraints#restore}:
-     * the clamps and refusals the mouse and '.' get). Returns "" or what was refused; a refused
-     * state changes nothing.
+     * level; off when the state has none), by the plot's own rules ({@link Constraints#restore}).
+     * A value the plot can show is taken as it is; a point on the stage but outside the area is
+     * moved in and {@link #message()} says so; anything else is refused by name: a probe off
+     * the plot's columns, a level the points do not have. Returns "" or what was refused; a
+     * refused state changes nothing.
      */
     public String restore(PlotState state) {
         int used = state.n();
@@ -60,19 +67,41 @@ public final class FunctionPlot implements Mode {
         if (nFits && (state.selected() < -1 || state.selected() >= used)) {
             return "selected is " + state.selected() + ": it must be a point in use, 0 to " + (used - 1) + ", or none";
         }
+        if (nFits && state.pyramid().isPresent()) {
+            String refused = pyramidRefusal(state.pyramid().get(), used);
+            if (!refused.isEmpty()) {
+                return refused;
+            }
+        }
+        Placement placement = new Placement(constraints.area(), "constraints");
         String refused = constraints.restore(
                 state.constraints().stream().mapToDouble(PlotState.Constraint::t).toArray(),
-                state.constraints().stream().mapToDouble(PlotState.Constraint::y).toArray(), used);
+                state.constraints().stream().mapToDouble(PlotState.Constraint::y).toArray(), used, placement);
         if (refused.isEmpty()) {
             selected = state.selected();
             method = state.method();
             pyramid.restore(state.pyramid().isPresent(), state.pyramid().map(PlotState.Pyramid::probe)
                     .orElse(pyramid.probe()), state.pyramid().map(PlotState.Pyramid::level).orElse(pyramid.level()));
-            notice = "";
+            notice = placement.note();
             grab.end();
             curve.edited();
         }
         return refused;
+    }
+
+    /** Why the pyramid's probe or level cannot be shown over {@code used} points, or "". */
+    private String pyramidRefusal(PlotState.Pyramid saved, int used) {
+        double last = columns - 1;
+        if (!(saved.probe() >= 0 && saved.probe() <= last)) {
+            return "probe is " + Words.number(saved.probe()) + ": t* is a column of the plot, 0 to "
+                    + Words.number(last);
+        }
+        int lowest = Math.min(Pyramid.FIRST_LEVEL, used - 1);
+        if (saved.level() < lowest || saved.level() > used - 1) {
+            return "level is " + saved.level() + ": with n = " + used + " the pyramid's levels are "
+                    + (lowest == used - 1 ? "only " + lowest : lowest + " to " + (used - 1));
+        }
+        return "";
     }
 
     @Override

@@ -1,9 +1,11 @@
 package lagrange.sketch;
 
 import java.io.File;
+import java.util.Map;
+import lagrange.files.DataFiles;
+import lagrange.files.ReadProblem;
 import processing.core.PApplet;
 import processing.core.PImage;
-import processing.data.JSONObject;
 
 /**
  * Who made the sketch, read from data/ so that a user makes it theirs without touching code: the
@@ -27,28 +29,55 @@ final class Author {
     /** Why there is no picture, shown in its place; "" when there is one. */
     final String pictureProblem;
 
-    /** Reads author.json and pic.jpg from {@code data}, with the applet's loaders. */
+    /**
+     * Reads author.json and pic.jpg from {@code data}, each the built-in one when {@code data}
+     * has none (file by file), author.json as every file is read ({@link JsonTree#read}).
+     */
     Author(File data, PApplet applet, int boxWidth, int boxHeight) {
-        File authorFile = new File(data, AUTHOR_FILE);
-        JSONObject author = new JSONObject();
+        File authorFile = DataFiles.file(data, AUTHOR_FILE);
+        Map<?, ?> author = Map.of();
         String problem = "";
         if (authorFile.isFile()) {
             try {
-                JSONObject json = applet.loadJSONObject(authorFile);
-                author = json != null ? json : author;
-            } catch (RuntimeException unreadable) {
-                problem = "data/" + AUTHOR_FILE + " could not be read: " + shortened(unreadable.getMessage());
+                author = texts(JsonTree.read(authorFile), "title", "name");
+            } catch (ReadProblem unreadable) {
+                problem = "data/" + AUTHOR_FILE + " could not be read: "
+                        + shortened((unreadable.field().isEmpty() ? "it " : "") + unreadable.getMessage());
                 System.err.println(problem);
             }
         }
         authorProblem = problem;
-        title = author.getString("title", DEFAULT_TITLE);
-        name = author.getString("name", "put your name in data/" + AUTHOR_FILE);
-        File pictureFile = new File(data, PICTURE_FILE);
+        title = shown(author, "title", DEFAULT_TITLE);
+        name = shown(author, "name", "put your name in data/" + AUTHOR_FILE);
+        File pictureFile = DataFiles.file(data, PICTURE_FILE);
         PImage image = pictureFile.isFile() ? applet.loadImage(pictureFile.getAbsolutePath()) : null;
         picture = image != null && image.width > 0 ? cropped(image, boxWidth, boxHeight) : null;
         pictureProblem = picture != null ? ""
                 : pictureFile.isFile() ? "data/\npic.jpg\nis not an\nimage" : "no picture:\nput one\nin data/\npic.jpg";
+    }
+
+    /**
+     * The file's object, after checking that each of {@code fields} present is a text.
+     *
+     * @throws ReadProblem naming the first field that is not, or "" if the file is no object
+     */
+    static Map<?, ?> texts(Object tree, String... fields) throws ReadProblem {
+        if (!(tree instanceof Map<?, ?> object)) {
+            throw new ReadProblem("", "is not a JSON object {...}");
+        }
+        for (String field : fields) {
+            Object value = object.get(field);
+            if (value != null && !(value instanceof String)) {
+                throw new ReadProblem(field, "must be text in quotes, not " + JsonTree.kind(value));
+            }
+        }
+        return object;
+    }
+
+    /** The field's text, or {@code fallback} when it is absent or null, on one line and cut once. */
+    private static String shown(Map<?, ?> author, String field, String fallback) {
+        Object value = author.get(field);
+        return value == null ? fallback : Opener.shortened((String) value);
     }
 
     private static String shortened(String message) {

@@ -1,9 +1,13 @@
 package lagrange.sketch;
 
+import java.io.File;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import lagrange.files.FileText;
+import lagrange.files.JsonBounds;
+import lagrange.files.ReadProblem;
 import processing.data.JSONArray;
 import processing.data.JSONObject;
 
@@ -17,9 +21,43 @@ final class JsonTree {
     private JsonTree() {
     }
 
+    /**
+     * The tree of a JSON file: the one place where the sketch reads files (snapshots, examples,
+     * author.json). The text is checked by {@link FileText} and {@link JsonBounds} before the
+     * parser sees it, and whatever the parser throws, an Error such as a StackOverflowError
+     * included, becomes a refusal, so that no file can stop the window's thread.
+     *
+     * @throws ReadProblem (field "") naming the bound the file broke, or why it is not JSON
+     */
+    static Object read(File file) throws ReadProblem {
+        String text = FileText.read(file);
+        JsonBounds.check(text);
+        try {
+            return parse(text);
+        } catch (RuntimeException | StackOverflowError | OutOfMemoryError invalid) {
+            throw new ReadProblem("", "is not valid JSON: " + reason(invalid));
+        }
+    }
+
+    private static String reason(Throwable invalid) {
+        String message = invalid.getMessage();
+        return message == null || message.isBlank() ? invalid.getClass().getSimpleName() : message.strip();
+    }
+
     /** The tree of a JSON text. @throws RuntimeException (Processing's) if it is not a JSON object */
     static Object parse(String text) {
         return of(JSONObject.parse(text));
+    }
+
+    /** What a value of the tree is, in words: "an array", "an object", "the number 3.0", "true". */
+    static String kind(Object value) {
+        if (value instanceof List) {
+            return "an array";
+        }
+        if (value instanceof Map) {
+            return "an object";
+        }
+        return value instanceof Double ? "the number " + value : String.valueOf(value);
     }
 
     static Object of(Object json) {

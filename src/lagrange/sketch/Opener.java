@@ -1,12 +1,10 @@
 package lagrange.sketch;
 
 import java.io.File;
-import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.util.List;
 import lagrange.animation.AnimationModel;
 import lagrange.curve.SubdivisionCurve;
+import lagrange.files.DataFiles;
 import lagrange.files.OpenOrder;
 import lagrange.files.ReadProblem;
 import lagrange.files.Snapshot;
@@ -16,7 +14,8 @@ import lagrange.plot.FunctionPlot;
 /**
  * Opens a snapshot's or an example's JSON into its mode: by path (the sketch's argument), or the
  * next of data/examples/ and pictures/ ('o'). A file that cannot be read, or that its mode's
- * model refuses, changes nothing; either way the result says which file, and what was wrong.
+ * model refuses, changes nothing; either way the result says which file, and what was wrong,
+ * and a refusal also goes to the console (System.err), one line, for a terminal or a script.
  * Opening never writes a file.
  */
 final class Opener {
@@ -24,6 +23,12 @@ final class Opener {
     /** Which view the file opened in (-1 when it did not open), and what to tell the user. */
     record Opened(int view, String message) {
     }
+
+    /**
+     * A message is cut to this many characters once, here, so that no file's long title or text
+     * is laid out again every frame; the message line shows about a hundred.
+     */
+    static final int MAX_MESSAGE = 200;
 
     private final File examples;
     private final File pictures;
@@ -38,7 +43,8 @@ final class Opener {
 
     /** The file after the one 'o' opened last. */
     Opened next() {
-        List<File> files = OpenOrder.files(examples, pictures);
+        // the examples file by file: the user's own data/examples/ and the built-in ones
+        List<File> files = OpenOrder.files(DataFiles.jsonFiles(examples.getParentFile(), examples.getName()), pictures);
         if (files.isEmpty()) {
             return new Opened(-1, "nothing to open: no JSON files in " + examples + " or " + pictures);
         }
@@ -46,36 +52,39 @@ final class Opener {
         return open(last);
     }
 
-    Opened open(File file) {
+    /** Opens {@code named}, or the built-in copy of a data/ path that is not on disk. */
+    Opened open(File named) {
+        File file = DataFiles.named(named);
         String name = file.getParentFile() == null ? file.getName()
                 : file.getParentFile().getName() + "/" + file.getName();
-        String text;
         try {
-            text = Files.readString(file.toPath(), StandardCharsets.UTF_8);
-        } catch (IOException | RuntimeException unreadable) {
-            return refused(name, file.exists() ? "cannot be read" : "does not exist");
-        }
-        Object tree;
-        try {
-            tree = JsonTree.parse(text);
-        } catch (RuntimeException invalid) {
-            return refused(name, "is not valid JSON: " + invalid.getMessage());
-        }
-        try {
-            Snapshot snapshot = SnapshotReader.read(tree);
+            Snapshot snapshot = SnapshotReader.read(JsonTree.read(file));
             int view = viewOf(snapshot);
             String refusal = restore(views.get(view).mode(), snapshot);
             if (!refusal.isEmpty()) {
                 return refused(name, refusal);
             }
-            return new Opened(view, "opened " + name + (snapshot.title().isEmpty() ? "" : ": " + snapshot.title()));
+            return new Opened(view, shortened("opened " + name
+                    + (snapshot.title().isEmpty() ? "" : ": " + snapshot.title())));
         } catch (ReadProblem problem) {
             return refused(name, problem.getMessage());
         }
     }
 
     private static Opened refused(String name, String why) {
-        return new Opened(-1, "cannot open " + name + ": " + why + "; nothing changed");
+        String message = shortened("cannot open " + name + ": " + why) + "; nothing changed";
+        System.err.println(message);
+        return new Opened(-1, message);
+    }
+
+    private static String oneLine(String text) {
+        return text.replaceAll("\\s+", " ");
+    }
+
+    /** The message on one line, cut to {@link #MAX_MESSAGE} characters. */
+    static String shortened(String text) {
+        String message = oneLine(text);
+        return message.length() <= MAX_MESSAGE ? message : message.substring(0, MAX_MESSAGE - 1) + TextFit.ELLIPSIS;
     }
 
     /** The index of the view whose model opens this snapshot. */

@@ -62,18 +62,34 @@ class AnimationRestoreTest {
     }
 
     @Test
-    void aTimeOutsideTheKeyframesIsClampedAsAfterAnyEditAndNoKeyframesIsAllowed() {
-        assertEquals("", animation.restore(state(Scheme.GLOBAL, 7, false, -1, k(0, 100, 200), k(1, 200, 300))));
-        assertEquals(1, animation.time());
+    void aTimeOutsideTheKeyframesIsRefusedByNameNotClampedAndNoKeyframesIsAllowed() {
+        String before = described();
+        assertEquals("time is 7 s: the current time lies within the keyframes' times, 0 to 1 s",
+                animation.restore(state(Scheme.GLOBAL, 7, false, -1, k(0, 100, 200), k(1, 200, 300))));
+        assertEquals("time is -0.5 s: the current time lies within the keyframes' times, 0 to 1 s",
+                animation.restore(state(Scheme.GLOBAL, -0.5, false, -1, k(1, 100, 200), k(0, 200, 300))),
+                "the earliest and latest time, whatever the order");
+        assertEquals(before, described());
+        assertEquals("", animation.restore(state(Scheme.GLOBAL, 0.25, false, -1, k(0, 100, 200), k(1, 200, 300))));
+        assertEquals(0.25, animation.time(), "any time within, as it is");
+        assertEquals("time is 0.5 s: the current time lies within the keyframes' times, 0 to 0 s",
+                animation.restore(state(Scheme.GLOBAL, 0.5, true, -1)));
         assertEquals("", animation.restore(state(Scheme.GLOBAL, 0, true, -1)));
         assertEquals(List.of(), animation.keyframes());
         assertTrue(animation.isPlaying());
     }
 
     @Test
-    void centresJustOffTheAreaAreClampedIn() {
+    void centresOnTheStageButOffTheAreaAreMovedInAndTheMoveIsSaid() {
         assertEquals("", animation.restore(state(Scheme.GLOBAL, 0, false, -1, k(0, 5, 89), k(1, 595, 475))));
         assertEquals(List.of(k(0, 25, 109), k(1, 575, 455)), animation.keyframes());
+        assertEquals("keyframes[0] moved from (5, 89) to (25, 109) (and 1 other point), into the drawing area "
+                + "25..575 x 109..455", animation.message());
+        assertEquals("", animation.restore(state(Scheme.GLOBAL, 0, false, -1, k(0, 0, 0), k(1, 599, 599))),
+                "the stage's corners");
+        assertEquals(List.of(k(0, 25, 109), k(1, 575, 455)), animation.keyframes());
+        assertEquals("", animation.restore(state(Scheme.GLOBAL, 0, false, -1, k(0, 100, 200))));
+        assertEquals("one keyframe stands still: click to add another", animation.message(), "nothing moved, nothing said");
     }
 
     @Test
@@ -81,19 +97,21 @@ class AnimationRestoreTest {
         animation.press(300, 300);
         animation.key('g', 0, 0);
         String before = described();
-        assertRefused("far off the window", k(0, 4.5, 200));
-        assertRefused("keyframe 1 at (200.0, 475.5) is far off the window", k(0, 100, 200), k(1, 200, 475.5));
-        assertRefused("far off the window", k(0, 595.5, 200));
-        assertRefused("far off the window", k(0, 100, 88.5));
-        assertRefused("keyframe 0 has radius 4.9: at least 5.0", k(0, 100, 200).withRadius(4.9));
-        assertRefused("keyframe 0: red is 255.5: a colour channel must be in 0..255",
+        assertRefused("keyframes[0] at (-0.5, 200) is off the window (0..599 x 0..599)", k(0, -0.5, 200));
+        assertRefused("keyframes[1] at (200, 1.0E308) is off the window", k(0, 100, 200), k(1, 200, 1e308));
+        assertRefused("keyframes[0] at (599.5, 200) is off the window", k(0, 599.5, 200));
+        assertRefused("keyframes[0] at (100, -1) is off the window", k(0, 100, -1));
+        assertRefused("keyframes[0].radius is 4.9: a keyframe's radius is 5 to 86.5 pixels", k(0, 100, 200).withRadius(4.9));
+        assertRefused("keyframes[0].radius is 86.6: a keyframe's radius is 5 to 86.5 pixels",
+                k(0, 100, 200).withRadius(86.6));
+        assertRefused("keyframes[0]: red is 255.5: a colour channel must be in 0..255",
                 k(0, 100, 200).withColor(255.5, 0, 0));
         assertRefused("blue is -1.0", k(0, 100, 200).withColor(0, 0, -1));
-        assertRefused("keyframe 1 at 0.35 s: times are at or after 0, on a grid of 0.1 s",
+        assertRefused("keyframes[1].time is 0.35 s: times are at or after 0, on a grid of 0.1 s",
                 k(0, 100, 200), k(0.35, 100, 200));
-        assertRefused("keyframe 0 at -0.1 s", k(-0.1, 100, 200));
-        assertRefused("keyframe 1 at 1.0 s is not after keyframe 0 at 1.0 s", k(1, 100, 200), k(1, 100, 200));
-        assertRefused("keyframe 2 at 0.5 s is not after keyframe 1 at 1.0 s",
+        assertRefused("keyframes[0].time is -0.1 s", k(-0.1, 100, 200));
+        assertRefused("keyframes[1].time is 1 s, not after keyframe 0 at 1 s", k(1, 100, 200), k(1, 100, 200));
+        assertRefused("keyframes[2].time is 0.5 s, not after keyframe 1 at 1 s",
                 k(0, 100, 200), k(1, 100, 200), k(0.5, 100, 200));
         List<Keyframe> eleven = new ArrayList<>();
         for (int i = 0; i < 11; i++) {
@@ -117,7 +135,8 @@ class AnimationRestoreTest {
     }
 
     private void assertRefused(String part, Keyframe... keyframes) {
-        String refusal = animation.restore(state(Scheme.LOCAL, 0, false, -1, keyframes));
+        double time = keyframes.length == 0 ? 0 : keyframes[0].time();
+        String refusal = animation.restore(state(Scheme.LOCAL, time, false, -1, keyframes));
         assertTrue(refusal.contains(part), refusal);
     }
 }

@@ -29,7 +29,8 @@ class HeaderPictureTest {
         PGraphics g = Offscreen.canvas();
         g.beginDraw();
         g.background(255);
-        new Header(data.toFile(), Offscreen.APPLET, Offscreen.FONTS).draw(g, 0, 3,
+        // an unreadable picture makes Processing print a line, which is kept from the test's output
+        Console.capture(() -> new Header(data.toFile(), Offscreen.APPLET, Offscreen.FONTS)).value().draw(g, 0, 3,
                 HeaderLayoutTest.saying("status", "", "help"), "");
         g.endDraw();
         g.loadPixels();
@@ -69,7 +70,8 @@ class HeaderPictureTest {
     }
 
     @Test
-    void theWordsInPlaceOfAMissingPictureStayInItsBox() {
+    void theWordsInPlaceOfAMissingPictureStayInItsBox() throws Exception {
+        Files.writeString(data.resolve(Header.PICTURE_FILE), "not a picture");
         PGraphics g = drawHeader();
         int left = Header.pictureLeft(g.width);
         int inside = 0;

@@ -46,10 +46,14 @@ class HeaderTest {
     }
 
     @Test
-    void withoutAnyFileTheSketchSaysWhereTheyGo() {
+    void withoutFilesOfItsOwnTheDataFolderShowsTheBuiltInOnesFileByFile() throws Exception {
         Header header = header();
-        assertTrue(header.author.name.contains("data/author.json"), header.author.name);
-        assertTrue(header.author.pictureProblem.contains("in data/\npic.jpg"), header.author.pictureProblem);
+        assertEquals("A. Student", header.author.name, "the built-in author.json");
+        assertEquals("", header.author.pictureProblem, "the built-in placeholder picture");
+        Files.writeString(data.resolve(Header.AUTHOR_FILE), "{\"name\": \"Ada\"}");
+        header = header();
+        assertEquals("Ada", header.author.name);
+        assertEquals("", header.author.pictureProblem, "a user's author.json hides not the placeholder picture");
         draw(header);
     }
 
@@ -57,7 +61,10 @@ class HeaderTest {
     void anUnreadablePictureOrAuthorFileIsReportedNotThrown() throws Exception {
         Files.writeString(data.resolve(Header.PICTURE_FILE), "this is no JPEG");
         Files.writeString(data.resolve(Header.AUTHOR_FILE), "{ not json");
-        Header header = header();
+        Console.Said<Header> said = Console.capture(this::header);
+        Header header = said.value();
+        assertTrue(said.printed().contains("data/author.json could not be read: it is not valid JSON"), said.printed());
+        assertTrue(said.printed().contains("bad image data"), "Processing's own line: " + said.printed());
         assertTrue(header.author.pictureProblem.contains("is not an\nimage"), header.author.pictureProblem);
         assertTrue(header.author.name.contains("data/author.json"));
         PGraphics g = draw(header);

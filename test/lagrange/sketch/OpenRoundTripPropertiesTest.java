@@ -68,15 +68,18 @@ class OpenRoundTripPropertiesTest {
         try {
             Files.writeString(file, json, StandardCharsets.UTF_8);
             List<View> reopened = views();
-            Opener.Opened opened = new Opener(file.getParent().resolve("none").toFile(),
-                    file.getParent().resolve("none").toFile(), reopened).open(file.toFile());
+            Console.Said<Opener.Opened> said = Console.capture(() -> new Opener(file.getParent().resolve("none").toFile(),
+                    file.getParent().resolve("none").toFile(), reopened).open(file.toFile()));
+            Opener.Opened opened = said.value();
             // about 1 in 20 random plots: drags pushed two points onto one edge
             if (index == 0 && sharesT((FunctionPlot) saved.get(0).mode())) {
                 assertEquals(-1, opened.view());
                 assertTrue(opened.message().contains("have the same t"), opened.message());
+                assertEquals(opened.message() + System.lineSeparator(), said.printed(), "said on the console too");
                 return;
             }
             assertEquals(index, opened.view(), opened.message());
+            assertEquals("", said.printed());
             assertEquals(json, reopened.get(index).snapshot().toString());
         } finally {
             Files.delete(file);

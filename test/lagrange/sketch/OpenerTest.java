@@ -163,7 +163,8 @@ class OpenerTest {
         NaN                   | {"mode": "curve by subdivision", "points": [{"x": NaN, "y": 1}], "levels": 3} | points[0].x is the text "NaN", not a number
         two constraints, one t | LECTURE [{"t": 100, "y": 200}, {"t": 100, "y": 300}]   | constraints 0 and 1 have the same t = 100
         more points than allowed | ELEVEN                                              | a plot has 1 to 10 points (keys 0-9), not 11
-        far off the window    | LECTURE [{"t": 100, "y": 200}, {"t": 1e6, "y": 300}]   | constraint 1 at (1000000, 300) is far off the window
+        off the window        | LECTURE [{"t": 100, "y": 200}, {"t": 1e6, "y": 300}]   | constraints[1] at (1000000, 300) is off the window (0..599 x 0..599)
+        y = 1e308, exactly    | LECTURE [{"t": 100, "y": 200}, {"t": 10, "y": 1e308}]  | constraints[1] at (10, 1.0E308) is off the window
         too many keyframes    | KEYFRAMES                                              | at most 10 keyframes, not 11
         """)
     void aBadFileSaysWhatIsWrongAndChangesNothing(String bad, String content, String reason) throws IOException {
@@ -175,7 +176,9 @@ class OpenerTest {
         }
         byte[] before = content == null ? null : Files.readAllBytes(file);
         List<String> state = snapshots();
-        Opener.Opened opened = opener(EXAMPLES, pictures).open(file.toFile());
+        Console.Said<Opener.Opened> said = Console.capture(() -> opener(EXAMPLES, pictures).open(file.toFile()));
+        Opener.Opened opened = said.value();
+        assertEquals(opened.message() + System.lineSeparator(), said.printed(), "one line on the console, the same");
         assertEquals(-1, opened.view(), bad);
         assertTrue(opened.message().startsWith("cannot open pictures/bad.json: "), opened.message());
         assertTrue(opened.message().contains(reason), opened.message());
@@ -212,7 +215,7 @@ class OpenerTest {
     @Test
     void aFileThatIsAFolderCannotBeRead() throws IOException {
         Path dir = Files.createDirectories(folder.resolve("pictures/P000.json"));
-        String message = opener(EXAMPLES, folder).open(dir.toFile()).message();
+        String message = Console.capture(() -> opener(EXAMPLES, folder).open(dir.toFile())).value().message();
         assertEquals("cannot open pictures/P000.json: cannot be read; nothing changed", message);
     }
 
