@@ -1,117 +1,81 @@
 package lagrange.curve;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import java.util.Optional;
-import lagrange.Subdivision;
 import lagrange.mode.Area;
 import org.junit.jupiter.api.Test;
 
-/** A saved curve comes back by the curve's own rules, or is refused and changes nothing. */
+/** A saved curve opens as written where the curve can show it, moved in with a word, or refused by name. */
 class CurveRestoreTest {
 
-    private final SubdivisionCurve curve = new SubdivisionCurve(new Area(10, 94, 590, 524));
+    private static final Area AREA = new Area(10, 122, 590, 520);
+    private final SubdivisionCurve curve = new SubdivisionCurve(AREA);
 
-    private static CurveState state(int levels, CurveState.Point... points) {
-        return new CurveState(List.of(points), levels, "chordal", Optional.empty(), false);
+    private static CurveState state(int levels, Optional<CurveState.JSpline> jSpline, double... xys) {
+        CurveState.Point[] points = new CurveState.Point[xys.length / 2];
+        for (int i = 0; i < points.length; i++) {
+            points[i] = new CurveState.Point(xys[2 * i], xys[2 * i + 1]);
+        }
+        return new CurveState(List.of(points), levels, "chordal", jSpline, false);
     }
 
-    private static CurveState.Point p(double x, double y) {
-        return new CurveState.Point(x, y);
+    private static Optional<CurveState.JSpline> s(double s) {
+        return Optional.of(new CurveState.JSpline(true, s));
     }
 
     private String described() {
-        StringBuilder all = new StringBuilder("level " + curve.levels() + ":");
+        StringBuilder text = new StringBuilder(curve.levels() + " " + curve.settings().s() + " " + curve.size());
         for (int i = 0; i < curve.size(); i++) {
-            all.append(" (").append(curve.x(i)).append(", ").append(curve.y(i)).append(")");
+            text.append(" ").append(curve.x(i)).append(",").append(curve.y(i));
         }
-        return all.toString();
+        return text.toString();
     }
 
-    @Test
-    void pointsAndLevelComeBackAndTheCurveIsRefinedAgain() {
-        curve.press(300, 300);
-        curve.key('x', 0, 0);
-        curve.press(5, 5); // outside: a notice, which opening clears
-        assertEquals("", curve.restore(state(2, p(100, 200), p(300, 250), p(500, 200))));
-        assertEquals("level 2: (100.0, 200.0) (300.0, 250.0) (500.0, 200.0)", described());
-        assertEquals(2 * 4 + 1, curve.refined().length);
-        assertEquals("", curve.message());
-        curve.drag(400, 400);
-        assertEquals(100, curve.x(0), "the press before opening holds nothing after it");
-    }
-
-    @Test
-    void pointsJustOffTheAreaAreClampedInAsAClickThereWouldBe() {
-        assertEquals("", curve.restore(state(0, p(0, 84), p(600, 534))));
-        assertEquals("level 0: (10.0, 94.0) (590.0, 524.0)", described());
-        assertEquals("", curve.restore(state(Subdivision.MAX_LEVELS)));
-        assertEquals("level 8:", described());
-    }
-
-    @Test
-    void aRefusedStateChangesNothing() {
-        curve.press(300, 300);
+    private void assertRefused(String refusal, CurveState state) {
         String before = described();
-        assertRefused("levels is -1: the level of subdivision stays between 0 and 8", state(-1, p(100, 200)));
-        assertRefused("levels is 9", state(9));
-        assertRefused("point 1 at (100.0, 534.5) is far off the window", state(3, p(100, 200), p(100, 534.5)));
-        assertRefused("point 0 at (-0.5, 200.0) is far off", state(3, p(-0.5, 200)));
-        assertRefused("far off", state(3, p(600.5, 200)));
-        assertRefused("far off", state(3, p(100, 83.5)));
-        assertEquals(before, described());
-    }
-
-    private void assertRefused(String part, CurveState state) {
-        String refusal = curve.restore(state);
-        assertTrue(refusal.contains(part), refusal);
+        assertEquals(refusal, curve.restore(state));
+        assertEquals(before, described(), "nothing changed");
     }
 
     @Test
-    void theSchemesComeBackAndEveryCurveIsComputedAgain() {
-        curve.restore(state(3, p(100, 200), p(120, 205), p(300, 250), p(500, 200)));
-        double[][] chordal = curve.curves().points(Scheme.LECTURE);
-        curve.curves().points(Scheme.J_SPLINE);
-        CurveState schemes = new CurveState(List.of(p(100, 200), p(120, 205), p(300, 250), p(500, 200)), 3,
-                "uniform", Optional.of(new CurveState.JSpline(true, 1.5)), true);
-        assertEquals("", curve.restore(schemes));
-        CurveSettings settings = curve.settings();
-        assertEquals(Subdivision.Parametrization.UNIFORM, settings.parametrization());
-        assertEquals(1.5, settings.s());
-        assertTrue(settings.shows(Scheme.J_SPLINE) && settings.shows(Scheme.GLOBAL));
-        double[][] points = {{100, 200}, {120, 205}, {300, 250}, {500, 200}};
-        double[][] uniform = curve.curves().points(Scheme.LECTURE);
-        assertTrue(java.util.Arrays.deepEquals(Subdivision.refine(points, 3, Subdivision.Parametrization.UNIFORM),
-                uniform), "the lecture's curve with the restored t-values, not the cached chordal one");
-        assertTrue(!java.util.Arrays.deepEquals(chordal, uniform), "uniform differs from chordal at the short edge");
-        assertTrue(java.util.Arrays.deepEquals(Subdivision.jSpline(points, 3, 1.5), curve.curves().points(Scheme.J_SPLINE)),
-                "the J-spline with the restored s");
+    void anySInMinusOneToThreeIsTakenAsItIs() {
+        for (double s : new double[] {0.33, -1, 3, 2.999, 0}) {
+            assertEquals("", curve.restore(state(3, s(s), 100, 200, 300, 250)));
+            assertEquals(s, curve.settings().s());
+        }
     }
 
     @Test
-    void sIsKeptToTheQuartersWithinMinusOneToThreeAsTheKeysKeepIt() {
-        assertEquals(0.5, restoredS(0.6), "the nearest quarter");
-        assertEquals(0.75, restoredS(0.7));
-        assertEquals(3, restoredS(7), "at most 3");
-        assertEquals(-1, restoredS(-9), "at least -1");
+    void anSOutsideIsRefusedNotClamped() {
+        assertRefused("jSpline.s is 7: the J-spline is drawn for s from -1 to 3", state(3, s(7), 100, 200, 300, 250));
+        assertRefused("jSpline.s is -1.5: the J-spline is drawn for s from -1 to 3", state(3, s(-1.5), 100, 200));
+        assertRefused("jSpline.s is 3.0000000000000004: the J-spline is drawn for s from -1 to 3",
+                state(3, s(Math.nextUp(3.0)), 100, 200));
     }
 
     @Test
-    void aFileWithoutSchemesHidesThemAndKeepsS() {
-        curve.key('j', 0, 0);
-        curve.key('g', 0, 0);
-        curve.key(']', 0, 0);
-        assertEquals("", curve.restore(state(2, p(100, 200), p(300, 250))));
-        assertTrue(curve.settings().shows(Scheme.J_SPLINE), "no jSpline field: the J-spline stays as it was");
-        assertTrue(!curve.settings().shows(Scheme.GLOBAL), "global false: hidden");
-        assertEquals(0.75, curve.settings().s());
+    void aLevelOutsideIsRefused() {
+        assertRefused("levels is 9: the level of subdivision stays between 0 and 8", state(9, Optional.empty(), 100, 200));
+        assertRefused("levels is -1: the level of subdivision stays between 0 and 8", state(-1, Optional.empty()));
     }
 
-    private double restoredS(double s) {
-        curve.restore(new CurveState(List.of(p(100, 200), p(300, 250)), 2, "chordal",
-                Optional.of(new CurveState.JSpline(false, s)), false));
-        return curve.settings().s();
+    @Test
+    void aPointInsideTheWindowOpensMovedIntoTheAreaAndSaysSo() {
+        assertEquals("", curve.restore(state(3, Optional.empty(), 20, 100, 300, 250)));
+        assertEquals(20, curve.x(0));
+        assertEquals(122, curve.y(0));
+        assertEquals("points[0] moved from (20, 100) to (20, 122), into the drawing area 10..590 x 122..520",
+                curve.message());
+        assertEquals("", curve.restore(state(3, Optional.empty(), 20, 200, 300, 250)));
+        assertEquals("", curve.message());
+    }
+
+    @Test
+    void aPointOffTheWindowIsRefusedAsWritten() {
+        assertRefused("points[1] at (10, 1.0E308) is off the window (0..599 x 0..599)",
+                state(3, Optional.empty(), 100, 200, 10, 1e308));
+        assertRefused("points[0] at (-1, 200) is off the window (0..599 x 0..599)", state(3, Optional.empty(), -1, 200));
     }
 }

@@ -56,6 +56,28 @@ class CurveSettingsTest {
     }
 
     @Test
+    void fromAFilesSOffTheQuartersTheKeysGoToTheNextQuarter() {
+        settings.restore(Parametrization.CHORDAL, 0.33, true, false);
+        assertEquals(0.33, settings.s(), "as the file wrote it");
+        assertTrue(settings.stepS(1));
+        assertEquals(0.5, settings.s(), "the next quarter above, Jarek's");
+        settings.restore(Parametrization.CHORDAL, 0.33, true, false);
+        assertTrue(settings.stepS(-1));
+        assertEquals(0.25, settings.s(), "the next quarter below");
+        settings.restore(Parametrization.CHORDAL, -0.9, true, false);
+        assertTrue(settings.stepS(-1));
+        assertEquals(-1, settings.s());
+        settings.restore(Parametrization.CHORDAL, 2.9, true, false);
+        assertTrue(settings.stepS(1));
+        assertEquals(3, settings.s());
+        assertFalse(settings.stepS(1));
+        assertEquals("", CurveSettings.refusal(-1));
+        assertEquals("", CurveSettings.refusal(3));
+        assertEquals("jSpline.s is 7: the J-spline is drawn for s from -1 to 3", CurveSettings.refusal(7));
+        assertEquals("jSpline.s is -1.01: the J-spline is drawn for s from -1 to 3", CurveSettings.refusal(-1.01));
+    }
+
+    @Test
     void theJSplineAndTheGlobalCurveToggleButTheLecturesStays() {
         settings.toggle(Scheme.J_SPLINE);
         assertTrue(settings.shows(Scheme.J_SPLINE));

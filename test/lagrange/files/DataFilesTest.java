@@ -13,6 +13,7 @@ import java.nio.file.FileSystem;
 import java.nio.file.FileSystems;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -38,6 +39,62 @@ class DataFilesTest {
         // a data file where the folder should be is no folder of data
         Files.writeString(folder.resolve("data"), "not a folder");
         assertEquals(builtIn, DataFiles.folder(folder.toFile()));
+    }
+
+    @Test
+    void eachFileIsTheUsersOwnWhereItIsThereElseTheBuiltInOne() throws IOException {
+        Path own = Files.createDirectories(folder.resolve("data"));
+        Path builtIn = Files.createDirectories(folder.resolve("built-in/examples"));
+        Files.writeString(own.resolve("author.json"), "{\"name\": \"Ada\"}");
+        Files.writeString(builtIn.resolveSibling("author.json"), "{}");
+        Files.writeString(builtIn.resolveSibling("pic.jpg"), "placeholder");
+        File inBuilt = builtIn.getParent().toFile();
+        assertEquals(own.resolve("author.json").toFile(), DataFiles.file(own.toFile(), "author.json", inBuilt));
+        assertEquals(new File(inBuilt, "pic.jpg"), DataFiles.file(own.toFile(), "pic.jpg", inBuilt),
+                "a user's author.json hides not the placeholder picture");
+        assertEquals(own.resolve("none.txt").toFile(), DataFiles.file(own.toFile(), "none.txt", inBuilt),
+                "in neither: the user's, which the window names");
+        assertEquals(own.resolve("pic.jpg").toFile(), DataFiles.file(own.toFile(), "pic.jpg", null));
+        assertTrue(DataFiles.file(folder.resolve("nowhere").toFile(), DataFiles.MARKER).isFile(),
+                "the program's own built-in data/ is found on the classpath");
+    }
+
+    @Test
+    void theExamplesAreTheUsersAndTheBuiltInOnesByNameTheUsersWinning() throws IOException {
+        Path own = Files.createDirectories(folder.resolve("data/examples"));
+        Path builtIn = Files.createDirectories(folder.resolve("built-in/examples"));
+        Files.writeString(own.resolve("2-mine.json"), "{}");
+        Files.writeString(own.resolve("1-shared.json"), "{}");
+        Files.writeString(own.resolve("notes.txt"), "");
+        Files.createDirectories(own.resolve("3-folder.json"));
+        Files.writeString(builtIn.resolve("1-shared.json"), "{}");
+        Files.writeString(builtIn.resolve("0-lecture.json"), "{}");
+        File data = own.getParent().toFile();
+        assertEquals(List.of(builtIn.resolve("0-lecture.json").toFile(), own.resolve("1-shared.json").toFile(),
+                own.resolve("2-mine.json").toFile()), DataFiles.jsonFiles(data, "examples", builtIn.getParent().toFile()));
+        assertEquals(List.of(own.resolve("1-shared.json").toFile(), own.resolve("2-mine.json").toFile()),
+                DataFiles.jsonFiles(data, "examples", null));
+        assertEquals(List.of(), DataFiles.jsonFiles(folder.resolve("none").toFile(), "examples", null));
+        assertEquals(7, DataFiles.jsonFiles(folder.resolve("none").toFile(), "examples").size(),
+                "an empty folder still has the lecture's examples");
+    }
+
+    @Test
+    void aDataPathThatIsNotOnDiskIsTheBuiltInFile() throws IOException {
+        Path builtIn = Files.createDirectories(folder.resolve("built-in/examples"));
+        Files.writeString(builtIn.resolve("4.json"), "{}");
+        File inBuilt = builtIn.getParent().toFile();
+        assertEquals(new File(inBuilt, "examples/4.json"), DataFiles.named(new File("data/examples/4.json"), inBuilt));
+        assertEquals(new File(inBuilt, "examples/4.json"),
+                DataFiles.named(new File("data/./examples/../examples/4.json"), inBuilt));
+        // not under data/, absolute, data/ itself, in neither, or no built-in data: the path as given
+        for (String path : new String[] {"pictures/4.json", "examples/4.json", "data", "data/examples/5.json",
+            folder.resolve("data/examples/4.json").toString()}) {
+            assertEquals(new File(path), DataFiles.named(new File(path), inBuilt), path);
+        }
+        assertEquals(new File("data/examples/4.json"), DataFiles.named(new File("data/examples/4.json"), null));
+        // a file on disk is itself, even where the built-in data has one of that path
+        assertEquals(new File("data/author.json"), DataFiles.named(new File("data/author.json")));
     }
 
     @Test

@@ -43,6 +43,14 @@ class OpenOrderTest {
     }
 
     @Test
+    void examplesGivenAsFilesComeByNameWhateverTheirFolder() throws IOException {
+        File pictures = Files.createDirectories(folder.resolve("pictures")).toFile();
+        File b = new File("x/2-b.json");
+        File a = new File("y/1-a.json");
+        assertEquals(List.of(a, b), OpenOrder.files(List.of(b, a), pictures));
+    }
+
+    @Test
     void aMissingFolderHasNoFiles() throws IOException {
         File only = make("pictures", "P000.json");
         assertEquals(List.of(only), OpenOrder.files(folder.resolve("none").toFile(), only.getParentFile()));
