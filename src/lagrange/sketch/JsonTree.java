@@ -5,9 +5,11 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.function.Function;
 import lagrange.files.FileText;
 import lagrange.files.JsonBounds;
 import lagrange.files.ReadProblem;
+import lagrange.mode.Words;
 import processing.data.JSONArray;
 import processing.data.JSONObject;
 
@@ -30,10 +32,15 @@ final class JsonTree {
      * @throws ReadProblem (field "") naming the bound the file broke, or why it is not JSON
      */
     static Object read(File file) throws ReadProblem {
+        return read(file, JsonTree::parse);
+    }
+
+    /** {@link #read(File)} with a given parser (tests give one that throws). */
+    static Object read(File file, Function<String, Object> parser) throws ReadProblem {
         String text = FileText.read(file);
         JsonBounds.check(text);
         try {
-            return parse(text);
+            return parser.apply(text);
         } catch (RuntimeException | StackOverflowError | OutOfMemoryError invalid) {
             throw new ReadProblem("", "is not valid JSON: " + reason(invalid));
         }
@@ -57,7 +64,7 @@ final class JsonTree {
         if (value instanceof Map) {
             return "an object";
         }
-        return value instanceof Double ? "the number " + value : String.valueOf(value);
+        return value instanceof Double number ? "the number " + Words.number(number) : String.valueOf(value);
     }
 
     static Object of(Object json) {

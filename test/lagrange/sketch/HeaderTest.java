@@ -1,11 +1,13 @@
 package lagrange.sketch;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
 import lagrange.plot.FunctionPlot;
+import lagrange.files.ReadProblem;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import processing.awt.PGraphicsJava2D;
@@ -55,6 +57,43 @@ class HeaderTest {
         assertEquals("Ada", header.author.name);
         assertEquals("", header.author.pictureProblem, "a user's author.json hides not the placeholder picture");
         draw(header);
+    }
+
+    @Test
+    void authorFieldsThatAreNotTextAreSaidAsABrokenFileIs() throws Exception {
+        String[][] cases = {
+            {"{\"name\": [\"x\"]}", "data/author.json could not be read: name must be text in quotes, not an array"},
+            {"{\"title\": 3, \"name\": \"Ada\"}", "data/author.json could not be read: title must be text in quotes, not the number 3"},
+            {"{\"name\": {\"first\": \"Ada\"}}", "data/author.json could not be read: name must be text in quotes, not an object"},
+            {"{\"name\": true}", "data/author.json could not be read: name must be text in quotes, not true"},
+        };
+        for (String[] c : cases) {
+            Files.writeString(data.resolve(Header.AUTHOR_FILE), c[0]);
+            Console.Said<Header> said = Console.capture(this::header);
+            assertEquals(c[1], said.value().author.authorProblem, c[0]);
+            assertEquals(c[1] + System.lineSeparator(), said.printed());
+            assertEquals(Author.DEFAULT_TITLE, said.value().title(), "nothing of a broken file is shown");
+        }
+        Files.writeString(data.resolve(Header.AUTHOR_FILE), "{\"name\": null, \"title\": \"T\"}");
+        Header header = header();
+        assertEquals("", header.author.authorProblem, "null is as absent");
+        assertEquals("T", header.title());
+        assertTrue(header.author.name.contains("data/author.json"), header.author.name);
+        assertEquals("is not a JSON object {...}", assertThrows(ReadProblem.class,
+                () -> Author.texts(java.util.List.of(), "name")).getMessage());
+    }
+
+    @Test
+    void aLongNameIsCutOnceAndATooLongOneRefusedByItsBound() throws Exception {
+        Files.writeString(data.resolve(Header.AUTHOR_FILE), "{\"name\": \"" + "Ada ".repeat(2000) + "\"}");
+        Header header = header();
+        assertEquals(Opener.MAX_MESSAGE, header.author.name.length());
+        Files.writeString(data.resolve(Header.AUTHOR_FILE), "{\"name\": \"" + "Ada ".repeat(3000) + "\"}");
+        Console.Said<Header> said = Console.capture(this::header);
+        assertTrue(said.value().author.authorProblem.startsWith(
+                "data/author.json could not be read: it has a text longer than 10,000 characters"),
+                said.value().author.authorProblem);
+        assertEquals(said.value().author.authorProblem + System.lineSeparator(), said.printed());
     }
 
     @Test

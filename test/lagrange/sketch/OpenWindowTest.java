@@ -35,7 +35,10 @@ class OpenWindowTest {
             }
 
             window.key("Tab"); // elsewhere first: 'o' must bring the plot back
-            window.key("o"); // data/ here holds no examples/: the one file is the snapshot just made
+            // data/ here holds no examples/: 'o' opens the built-in ones (file by file), then the snapshot
+            for (int i = 0; i < 8; i++) {
+                window.key("o");
+            }
             window.key("x");
             window.key("p");
             JSONObject second = RealWindow.json(window.awaitPicture("P001.json"));
@@ -59,6 +62,27 @@ class OpenWindowTest {
             assertEquals(5, data.getJSONArray("constraints").size(), "the lecture's five points, as always");
             String log = Files.readString(window.folder.resolve("sketch.log"));
             assertTrue(!log.contains("Exception"), log);
+            assertTrue(log.contains("cannot open no-such-file.json: does not exist; nothing changed"),
+                    "the refusal on the console: " + log);
+        }
+    }
+
+    @Test
+    void aHostileFileIsRefusedAtOnceAndTheWindowAnswersTheNextKey() throws Exception {
+        // a hundred thousand nested arrays: a recursive parser's stack would not hold them
+        Path deep = Files.createTempFile("lagrange-deep-", ".json");
+        Files.writeString(deep, "[".repeat(100_000));
+        try (RealWindow window = new RealWindow(deep.toString())) {
+            window.key("x");
+            window.key("p");
+            JSONObject data = RealWindow.json(window.awaitPicture("P000.json"));
+            assertEquals("function plot", data.getString("mode"), "the window draws and snaps on");
+            String log = Files.readString(window.folder.resolve("sketch.log"));
+            assertTrue(log.contains("cannot open " + deep.getParent().getFileName() + "/" + deep.getFileName()
+                    + ": nests deeper than 20 levels"), log);
+            assertTrue(!log.contains("Error") && !log.contains("Exception"), log);
+        } finally {
+            Files.delete(deep);
         }
     }
 }
