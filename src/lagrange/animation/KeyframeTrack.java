@@ -49,7 +49,7 @@ public final class KeyframeTrack {
      */
     public String restore(List<Keyframe> newKeyframes, Placement placement) {
         if (newKeyframes.size() > MAX_KEYFRAMES) {
-            return "at most " + MAX_KEYFRAMES + " keyframes, not " + newKeyframes.size();
+            return "keyframes: at most " + MAX_KEYFRAMES + " keyframes, not " + newKeyframes.size();
         }
         List<Keyframe> restored = new ArrayList<>();
         for (Keyframe k : newKeyframes) {

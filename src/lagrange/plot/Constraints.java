@@ -42,7 +42,7 @@ final class Constraints {
      */
     String restore(double[] newTs, double[] newYs, int used, Placement placement) {
         if (newTs.length < 1 || newTs.length > MAX) {
-            return "a plot has 1 to " + MAX + " points (keys 0-9), not " + newTs.length;
+            return "constraints: a plot has 1 to " + MAX + " points (keys 0-9), not " + newTs.length;
         }
         for (int i = 0; i < newTs.length; i++) {
             String off = placement.refusal(i, newTs[i], newYs[i]);

@@ -117,7 +117,7 @@ class AnimationRestoreTest {
         for (int i = 0; i < 11; i++) {
             eleven.add(k(i, 100, 200));
         }
-        assertRefused("at most 10 keyframes, not 11", eleven.toArray(Keyframe[]::new));
+        assertRefused("keyframes: at most 10 keyframes, not 11", eleven.toArray(Keyframe[]::new));
         String refusal = animation.restore(state(Scheme.LOCAL, 0, false, 2, k(0, 100, 200), k(1, 100, 200)));
         assertEquals("selected is 2: it must be a keyframe, 0 to 1, or none", refusal);
         assertTrue(animation.restore(state(Scheme.LOCAL, 0, false, -2)).startsWith("selected is -2"));

@@ -162,10 +162,10 @@ class OpenerTest {
         wrong-typed field     | {"mode": "curve by subdivision", "points": [], "levels": "3"} | levels is the text "3", not a number
         NaN                   | {"mode": "curve by subdivision", "points": [{"x": NaN, "y": 1}], "levels": 3} | points[0].x is the text "NaN", not a number
         two constraints, one t | LECTURE [{"t": 100, "y": 200}, {"t": 100, "y": 300}]   | constraints 0 and 1 have the same t = 100
-        more points than allowed | ELEVEN                                              | a plot has 1 to 10 points (keys 0-9), not 11
+        more points than allowed | ELEVEN                                              | constraints: a plot has 1 to 10 points (keys 0-9), not 11
         off the window        | LECTURE [{"t": 100, "y": 200}, {"t": 1e6, "y": 300}]   | constraints[1] at (1000000, 300) is off the window (0..599 x 0..599)
         y = 1e308, exactly    | LECTURE [{"t": 100, "y": 200}, {"t": 10, "y": 1e308}]  | constraints[1] at (10, 1.0E308) is off the window
-        too many keyframes    | KEYFRAMES                                              | at most 10 keyframes, not 11
+        too many keyframes    | KEYFRAMES                                              | keyframes: at most 10 keyframes, not 11
         """)
     void aBadFileSaysWhatIsWrongAndChangesNothing(String bad, String content, String reason) throws IOException {
         Path pictures = Files.createDirectories(folder.resolve("pictures"));
