@@ -106,6 +106,13 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>
         <version>3.5.2</version>
+        <configuration>
+          <!-- jqwik's INFO notes (edge cases outnumber the tries) are no news: a passing run prints
+               only the build's own lines -->
+          <systemPropertyVariables>
+            <java.util.logging.config.file>${project.basedir}/test/logging.properties</java.util.logging.config.file>
+          </systemPropertyVariables>
+        </configuration>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
