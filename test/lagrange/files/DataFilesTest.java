@@ -55,6 +55,8 @@ class DataFilesTest {
         assertEquals(own.resolve("none.txt").toFile(), DataFiles.file(own.toFile(), "none.txt", inBuilt),
                 "in neither: the user's, which the window names");
         assertEquals(own.resolve("pic.jpg").toFile(), DataFiles.file(own.toFile(), "pic.jpg", null));
+        // without built-in data, never a file of the working folder's of that name
+        assertEquals(own.resolve("pom.xml").toFile(), DataFiles.file(own.toFile(), "pom.xml", null));
         assertTrue(DataFiles.file(folder.resolve("nowhere").toFile(), DataFiles.MARKER).isFile(),
                 "the program's own built-in data/ is found on the classpath");
     }
@@ -83,12 +85,15 @@ class DataFilesTest {
     void aDataPathThatIsNotOnDiskIsTheBuiltInFile() throws IOException {
         Path builtIn = Files.createDirectories(folder.resolve("built-in/examples"));
         Files.writeString(builtIn.resolve("4.json"), "{}");
+        Files.writeString(builtIn.resolveSibling("top.json"), "{}");
         File inBuilt = builtIn.getParent().toFile();
+        assertEquals(new File(inBuilt, "top.json"), DataFiles.named(new File("data/top.json"), inBuilt));
         assertEquals(new File(inBuilt, "examples/4.json"), DataFiles.named(new File("data/examples/4.json"), inBuilt));
         assertEquals(new File(inBuilt, "examples/4.json"),
                 DataFiles.named(new File("data/./examples/../examples/4.json"), inBuilt));
         // not under data/, absolute, data/ itself, in neither, or no built-in data: the path as given
-        for (String path : new String[] {"pictures/4.json", "examples/4.json", "data", "data/examples/5.json",
+        for (String path : new String[] {"pictures/4.json", "examples/4.json", "examples/examples/4.json", "data",
+            "data/examples/5.json",
             folder.resolve("data/examples/4.json").toString()}) {
             assertEquals(new File(path), DataFiles.named(new File(path), inBuilt), path);
         }

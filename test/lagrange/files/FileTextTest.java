@@ -48,6 +48,7 @@ class FileTextTest {
     @Test
     void wideEncodingsAreNamed() throws Exception {
         assertEquals("is UTF-16 text: save it as UTF-8", refusal(new byte[] {(byte) 0xFF, (byte) 0xFE, '{', 0}));
+        assertEquals("is UTF-16 text: save it as UTF-8", refusal(new byte[] {(byte) 0xFF, (byte) 0xFE}), "the mark alone");
         assertEquals("is UTF-16 text: save it as UTF-8", refusal(new byte[] {(byte) 0xFE, (byte) 0xFF, 0, '{'}));
         assertEquals("is UTF-32 text: save it as UTF-8", refusal(new byte[] {(byte) 0xFF, (byte) 0xFE, 0, 0, '{', 0, 0, 0}));
         assertEquals("is UTF-32 text: save it as UTF-8", refusal(new byte[] {0, 0, (byte) 0xFE, (byte) 0xFF, 0, 0, 0, '{'}));

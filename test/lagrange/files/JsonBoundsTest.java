@@ -33,6 +33,8 @@ class JsonBoundsTest {
     @Test
     void bracketsInsideTextsAreText() {
         assertDoesNotThrow(() -> JsonBounds.check("{\"a\": \"" + "[{".repeat(100) + "\\\"\"}"));
+        // an escaped quote does not end the text
+        assertDoesNotThrow(() -> JsonBounds.check("\"\\\"" + "[".repeat(21) + "\""));
     }
 
     @Test

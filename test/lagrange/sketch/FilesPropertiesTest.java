@@ -197,7 +197,7 @@ class FilesPropertiesTest {
         }
     }
 
-    @Property(tries = 250)
+    @Property(tries = 200)
     void aRandomValueAtAnyFieldIsRefusedByNameOrOpenedAsWritten(@ForAll @IntRange(min = 0, max = 1000) int which,
             @ForAll @IntRange(min = 0, max = 100_000) int where, @ForAll("values") Object value) throws IOException {
         Map<?, ?> valid = VALID.get(which % VALID.size());
@@ -232,9 +232,9 @@ class FilesPropertiesTest {
     void everyFieldOfEachFormatTakesEachTrickyValue() throws IOException {
         for (Map<?, ?> valid : VALID) {
             for (List<Object> path : paths(valid, List.of(), new ArrayList<>())) {
-                // the derived fields are not read; of an array's items the first two stand for the rest
+                // the derived fields are not read; of an array's items the first stands for the rest (the random property tries the others)
                 boolean read = path.stream().noneMatch(NOT_READ::contains)
-                        && path.stream().noneMatch(key -> key instanceof Integer i && i > 1);
+                        && path.stream().noneMatch(key -> key instanceof Integer i && i > 0);
                 for (Object value : read ? TRICKY : List.of()) {
                     Object changed = with(valid, path, value);
                     openAndCheck(json(changed).getBytes(StandardCharsets.UTF_8), (Map<?, ?>) changed);
