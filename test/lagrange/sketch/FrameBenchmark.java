@@ -15,6 +15,7 @@ import org.openjdk.jmh.annotations.Fork;
 import org.openjdk.jmh.annotations.Measurement;
 import org.openjdk.jmh.annotations.Mode;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
 import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
@@ -24,7 +25,8 @@ import processing.core.PApplet;
 
 /**
  * One frame of each mode at its heaviest allowed settings, drawn as Sketch.draw() draws it
- * (the mode advances by a 60th of a second; background, the mode's view, the header) into an offscreen Java2D canvas of the window's size
+ * (the mode advances by a 60th of a second; the {@link Frame}: the stage with the mode's view and
+ * the header, the column with its panels) into an offscreen Java2D canvas of the window's size
  * with the window's smooth(4), a drag before each frame so that the curve is computed again. It
  * lives in lagrange.sketch because the views are package-private.
  */
@@ -41,8 +43,15 @@ public class FrameBenchmark {
     /** The modes of Sketch, in its order. */
     private static final int MODES = 3;
 
+    /** The window: the default square, and a full-HD screen in the wide layout (the column beside the stage). */
+    @Param({"600x600", "1920x1080"})
+    public String window;
+
     private PGraphicsJava2D g;
     private Header header;
+    private Frame frameDrawer;
+    /** Per view, its layout: kept while a point is held, as the sketch keeps it. */
+    private final java.util.Map<View, lagrange.window.Layout> layouts = new java.util.HashMap<>();
     private FunctionPlotView plotView;
     private FunctionPlotView pyramidView;
     private double[] pyramidPress;
@@ -67,7 +76,9 @@ public class FrameBenchmark {
         g.setParent(applet);
         g.setPrimary(false);
         g.smooth(4);
-        g.setSize(Sketch.SIZE, Sketch.SIZE);
+        String[] sides = window.split("x");
+        g.setSize(Integer.parseInt(sides[0]), Integer.parseInt(sides[1]));
+        frameDrawer = new Frame(header, fonts);
 
         // Part A: the lecture's 5 constraints, 5 more added with '.', recursive (the default).
         FunctionPlot plot = new FunctionPlot(Sketch.SIZE, Sketch.SIZE);
@@ -140,9 +151,8 @@ public class FrameBenchmark {
         view.mode().drag(press[0], press[1] + 1 + dragStep);
         view.mode().advance(1.0 / 60);
         g.beginDraw();
-        g.background(255);
-        view.draw(g);
-        header.draw(g, index, MODES, view, "");
+        Frame.Content content = new Frame.Content(view, index, MODES, "", java.util.List.of());
+        frameDrawer.draw(g, layouts.computeIfAbsent(view, v -> frameDrawer.layout(g, content)), content);
         g.endDraw();
         return g;
     }
