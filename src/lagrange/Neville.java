@@ -149,10 +149,13 @@ public final class Neville {
 
     /**
      * Evaluates the polynomial at every parameter of {@code at} into {@code out}, with the chosen
-     * method: the inputs are checked once, and the iterative method reuses one scratch array, so
-     * plotting allocates nothing per sample. {@code out} may be {@code at} itself (each parameter
-     * is read before its sample is written), not ts or ps. Cost: O(n^2) per sample iteratively,
-     * O(2^n) recursively.
+     * method: the inputs are checked once. The iterative method blends all samples round by round
+     * ({@link SampleRounds}: for each round j and each i, one loop over the samples, which the JIT
+     * vectorises), each sample with exactly the operations of {@link #iterative}, so that every
+     * sample is bit for bit {@link #iterative}'s and {@link #recursive}'s, exact at the nodes; its
+     * rows are reused per thread, so plotting allocates nothing per sample. {@code out} may be
+     * {@code at} itself (each parameter is read before its sample is written), not ts or ps.
+     * Cost: O(n^2) per sample iteratively, O(2^n) recursively.
      *
      * @throws IllegalArgumentException for a null method, bad nodes or values, a null or
      *     non-finite parameter in {@code at}, {@code out} null, shorter than {@code at} or the
@@ -168,18 +171,15 @@ public final class Neville {
             Validation.requireRecursiveSize(ts.length);
         }
         boolean spansFit = ScaledTableau.spansFit(ts);
+        if (spansFit && !recursively) {
+            SampleRounds.sample(ts, ps, at, out);
+            return;
+        }
         int last = ts.length - 1;
-        double[] scratch = new double[ps.length];
         for (int k = 0; k < at.length; k++) {
             double t = at[k];
             // NaN stands for what the doubles cannot answer: the scaled tableau does
-            double value = Double.NaN;
-            if (spansFit && recursively) {
-                value = f(ts, ps, 0, t, last);
-            } else if (spansFit) {
-                System.arraycopy(ps, 0, scratch, 0, ps.length);
-                value = update(ts, scratch, t);
-            }
+            double value = spansFit ? f(ts, ps, 0, t, last) : Double.NaN;
             out[k] = Double.isFinite(value) ? value : ScaledTableau.value(ts, ps, t);
         }
     }

@@ -113,6 +113,23 @@ final class Fields {
         return List.of(objects);
     }
 
+    /** The finite numbers of an array, each checked with its path ({@code name[i]}). */
+    List<Double> numbers(String name) throws ReadProblem {
+        Object value = required(name);
+        if (!(value instanceof List<?> items)) {
+            throw wrongType(name, value, "an array [...]");
+        }
+        Double[] numbers = new Double[items.size()];
+        for (int i = 0; i < numbers.length; i++) {
+            String itemPath = pathOf(name) + "[" + i + "]";
+            if (!(items.get(i) instanceof Double number) || !Double.isFinite(number)) {
+                throw new ReadProblem(itemPath, "is " + describe(items.get(i)) + ", not a finite number");
+            }
+            numbers[i] = number;
+        }
+        return List.of(numbers);
+    }
+
     /** A nested object, or empty when the field is absent or null. */
     Optional<Fields> optionalObject(String name) throws ReadProblem {
         if (!has(name)) {

@@ -3,6 +3,7 @@ package lagrange.files;
 import lagrange.animation.AnimationState;
 import lagrange.curve.CurveState;
 import lagrange.plot.PlotState;
+import lagrange.samples.SamplesState;
 
 /**
  * A file read whole and checked: which mode it opens in, that mode's state, and its title (an
@@ -19,6 +20,10 @@ public sealed interface Snapshot {
 
     /** A curve's file. */
     record Curve(String title, CurveState state) implements Snapshot {
+    }
+
+    /** A function-samples file. */
+    record Samples(String title, SamplesState state) implements Snapshot {
     }
 
     /** An animation's file. */

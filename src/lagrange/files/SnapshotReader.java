@@ -19,6 +19,7 @@ public final class SnapshotReader {
     public static final String PLOT = "function plot";
     public static final String CURVE = "curve by subdivision";
     public static final String ANIMATION = "animation";
+    public static final String SAMPLES = "function samples";
 
     private SnapshotReader() {
     }
@@ -42,8 +43,9 @@ public final class SnapshotReader {
             case PLOT -> new Snapshot.Plot(title, PlotReader.read(file));
             case CURVE -> new Snapshot.Curve(title, CurveReader.read(file));
             case ANIMATION -> new Snapshot.Animation(title, AnimationReader.read(file, legacy));
+            case SAMPLES -> new Snapshot.Samples(title, SamplesReader.read(file));
             default -> throw file.problem("mode", "is \"" + mode + "\": the modes are \"" + PLOT + "\", \""
-                    + CURVE + "\" and \"" + ANIMATION + "\"");
+                    + CURVE + "\", \"" + ANIMATION + "\" and \"" + SAMPLES + "\"");
         };
     }
 }

@@ -12,6 +12,7 @@ import lagrange.files.ReadProblem;
 import lagrange.files.Snapshot;
 import lagrange.files.SnapshotReader;
 import lagrange.plot.FunctionPlot;
+import lagrange.samples.FunctionSamples;
 
 /**
  * Opens a snapshot's or an example's JSON into its mode: by path (the sketch's argument), or the
@@ -84,7 +85,8 @@ final class Opener {
             Object mode = views.get(i).mode();
             if (snapshot instanceof Snapshot.Plot && mode instanceof FunctionPlot
                     || snapshot instanceof Snapshot.Curve && mode instanceof SubdivisionCurve
-                    || snapshot instanceof Snapshot.Animation && mode instanceof AnimationModel) {
+                    || snapshot instanceof Snapshot.Animation && mode instanceof AnimationModel
+                    || snapshot instanceof Snapshot.Samples && mode instanceof FunctionSamples) {
                 return i;
             }
         }
@@ -97,6 +99,9 @@ final class Opener {
         }
         if (snapshot instanceof Snapshot.Curve curve) {
             return ((SubdivisionCurve) mode).restore(curve.state());
+        }
+        if (snapshot instanceof Snapshot.Samples samples) {
+            return ((FunctionSamples) mode).restore(samples.state());
         }
         return ((AnimationModel) mode).restore(((Snapshot.Animation) snapshot).state());
     }

@@ -54,7 +54,8 @@ public class Sketch extends PApplet {
         views = List.of(
                 new FunctionPlotView(new FunctionPlot(width, points), fonts),
                 new SubdivisionCurveView(new SubdivisionCurve(points), fonts),
-                new AnimationView(AnimationView.model(width, height), fonts, width, height));
+                new AnimationView(AnimationView.model(width, height), fonts, width, height),
+                new FunctionSamplesView(new lagrange.samples.FunctionSamples(points), fonts));
         // the one argument after the class name: a snapshot's or an example's JSON to open
         opener = new Opener(new File(data, "examples"), sketchFile("pictures"), views);
         if (args != null && args.length > 0) {
