@@ -25,6 +25,8 @@ public final class FunctionSamples implements Mode {
      * under a fifth of a frame after each drag; every node more doubles it (13: 6 ms, 14: 12 ms).
      */
     public static final int MAX_RECURSIVE_NODES = 12;
+    /** How far an opened sample may lie beyond the plot's range, relatively: round-off, not a pixel. */
+    private static final double ROUND_OFF = 1e-12;
     /** How near, in pixels, a press must be to a sample to take it. */
     static final double GRAB_RADIUS = 14;
 
@@ -179,7 +181,9 @@ public final class FunctionSamples implements Mode {
         SampledFunction f = state.function();
         for (int i = 0; i < state.offsets().size(); i++) {
             double value = f.at(at[i]) + state.offsets().get(i);
-            if (!(value >= f.low() && value <= f.high())) {
+            // a sample dragged to the plot's edge may land a rounding beyond it
+            double slack = ROUND_OFF * (f.high() - f.low());
+            if (!(value >= f.low() - slack && value <= f.high() + slack)) {
                 return "offsets[" + i + "] is " + state.offsets().get(i) + ": sample " + i + " would be at "
                         + value + ", outside the plot's " + f.low() + " to " + f.high();
             }

@@ -10,6 +10,8 @@ import lagrange.animation.AnimationModel;
 import lagrange.animation.Keyframe;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.plot.FunctionPlot;
+import lagrange.samples.FunctionSamples;
+import lagrange.samples.SampledPolynomial;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
@@ -109,6 +111,46 @@ class KeysWhileDraggingTest {
         if ("+-caAg".indexOf(key) >= 0) {
             assertEquals(before.get(2).withPosition(400, 400), after.get(2), "an edit of the held keyframe leaves the drag on");
         }
+    }
+
+    @ParameterizedTest(name = "key {0}")
+    @ValueSource(chars = {'0', '1', '9', ',', '.', 'r', 'R', 'i', 'I', 'f', 'F', 'c', 'C', 's', ' ', '\b',
+        '+', '-', 'a', '[', ']', 'g', 'p', 'j', 'u', 'v', 'o', '\t', 'x'})
+    void theFunctionSamplesDragOnlyASampleStillThere(char key) {
+        FunctionSamples samples = new FunctionSamples(new Area(10, 122, 590, 524));
+        SampledPolynomial p = samples.polynomial();
+        double x = samples.frame().pixelX(p.node(5));
+        double y = samples.frame().pixelY(samples.function(), p.datum(5));
+        samples.press(x, y); // sample 5, at x = 0
+        send(samples, key, x, y);
+        double[] before = data(samples);
+        boolean held = samples.held() == 5;
+        samples.drag(x, y + 30);
+        double[] after = data(samples);
+        assertEquals(before.length, after.length);
+        for (int i = 0; i < after.length; i++) {
+            if (i == 5 && held) {
+                assertEquals(samples.frame().valueAt(samples.function(), y + 30), after[i], 1e-12,
+                        "the drag went on with the sample it grabbed");
+                continue;
+            }
+            assertEquals(before[i], after[i], 0, "sample " + i + " stays");
+        }
+        if ("rRiI".indexOf(key) >= 0) {
+            assertEquals(5, samples.held(), "a key that changes no sample leaves the drag on");
+        }
+        if ("fFcC,.".indexOf(key) >= 0) {
+            assertEquals(-1, samples.held(), "new samples end the drag");
+        }
+    }
+
+    private static double[] data(FunctionSamples samples) {
+        SampledPolynomial p = samples.polynomial();
+        double[] data = new double[p.n()];
+        for (int i = 0; i < data.length; i++) {
+            data[i] = p.datum(i);
+        }
+        return data;
     }
 
     private static List<double[]> points(FunctionPlot plot) {

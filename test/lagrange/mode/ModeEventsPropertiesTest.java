@@ -12,6 +12,9 @@ import lagrange.animation.AnimationModel;
 import lagrange.curve.Scheme;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.plot.FunctionPlot;
+import lagrange.samples.FunctionSamples;
+import lagrange.samples.SampledPolynomial;
+import lagrange.samples.SamplesFrame;
 import net.jqwik.api.Arbitraries;
 import net.jqwik.api.Arbitrary;
 import net.jqwik.api.Combinators;
@@ -43,7 +46,7 @@ class ModeEventsPropertiesTest {
     /** Every key some mode knows, and one none does. */
     private static final Arbitrary<Character> KEYS = Arbitraries.of(
             '0', '1', '2', '3', '4', '5', '9', 'r', 'i', 'R', 's', 'S', ',', '.', ' ', '\b', (char) 127,
-            '+', '=', '-', 'c', 'a', 'A', '[', ']', 'g', 'j', 'u', 'x');
+            '+', '=', '-', 'c', 'a', 'A', '[', ']', 'g', 'j', 'u', 'x', 'f', 'C', 'I');
 
     @Provide
     Arbitrary<List<Event>> gestures() {
@@ -125,6 +128,32 @@ class ModeEventsPropertiesTest {
                 assertTrue(Arrays.deepEquals(Subdivision.jSpline(clicked, curve.levels(), curve.settings().s()),
                         curve.curves().points(Scheme.J_SPLINE)), "the J-spline");
             }
+        });
+    }
+
+    /**
+     * Samples drawn inside their panel, a finite polynomial and error, n within 2..40, the
+     * recursion within its limit, the figures finite; the held sample one that exists.
+     */
+    @Property(tries = 1000)
+    void theFunctionSamplesAreAlwaysFiniteAndInsideThePlot(@ForAll("gestures") List<Event> events) {
+        check(new FunctionSamples(new Area(10, 122, 590, 524)), events, mode -> {
+            FunctionSamples samples = (FunctionSamples) mode;
+            SampledPolynomial p = samples.polynomial();
+            SamplesFrame frame = samples.frame();
+            assertTrue(p.n() == samples.n() && p.n() >= FunctionSamples.MIN_NODES && p.n() <= FunctionSamples.MAX_NODES);
+            assertTrue(samples.method() == lagrange.Neville.Method.ITERATIVE || p.n() <= FunctionSamples.MAX_RECURSIVE_NODES);
+            for (int i = 0; i < p.n(); i++) {
+                double y = frame.pixelY(samples.function(), p.datum(i));
+                assertTrue(y >= frame.top() - 1e-9 && y <= frame.bottom() + 1e-9, "sample " + i + " at " + y);
+            }
+            for (int k = 0; k < p.curve().length; k++) {
+                assertTrue(Double.isFinite(p.curve()[k]) && Double.isFinite(p.errors()[k]));
+                assertTrue(Double.isFinite(frame.errorY(p.errors()[k])));
+            }
+            assertTrue(Double.isFinite(p.maxError()) && Double.isFinite(p.lebesgue()));
+            assertTrue(samples.held() >= -1 && samples.held() < samples.n());
+            assertTrue(!samples.status().contains("NaN") && !samples.status().contains("Infinity"), samples.status());
         });
     }
 

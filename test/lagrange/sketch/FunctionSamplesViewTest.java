@@ -67,6 +67,93 @@ class FunctionSamplesViewTest {
         }
     }
 
+    /** A dragged sample is pulled down by its line from f; the held one ringed. */
+    @Test
+    void aDraggedSampleIsJoinedToFAndRinged() {
+        FunctionSamples samples = mode(SampledFunction.RUNGE, NodeSet.CHEBYSHEV, 11);
+        SamplesFrame frame = samples.frame();
+        double x = frame.pixelX(samples.polynomial().node(5));
+        double y = frame.pixelY(SampledFunction.RUNGE, samples.polynomial().datum(5));
+        samples.press(x, y);
+        samples.drag(x, y + 60);
+        PGraphics g = Offscreen.render(new FunctionSamplesView(samples, Offscreen.FONTS));
+        assertTrue(Offscreen.near(g, (int) Math.round(x), (int) Math.round(y + 60) - 10, 1, NumberedDisk.SELECTED_COLOUR));
+        assertTrue(Offscreen.near(g, (int) Math.round(x), (int) Math.round(y + 30), 1, FunctionSamplesView.AXIS_COLOUR));
+    }
+
+    /** Recursive draws red, as in the function plot. */
+    @Test
+    void theRecursivePolynomialIsRed() {
+        FunctionSamples samples = mode(SampledFunction.SIN, NodeSet.EQUISPACED, 6);
+        samples.key('r', 0, 0);
+        FunctionSamplesView view = new FunctionSamplesView(samples, Offscreen.FONTS);
+        PGraphics g = Offscreen.render(view);
+        int k = samples.frame().columns() / 3;
+        double y = samples.frame().pixelY(SampledFunction.SIN, samples.polynomial().curve()[k]);
+        assertTrue(Offscreen.near(g, samples.frame().left() + k, (int) Math.round(y), 2, FunctionPlotView.RECURSIVE_COLOUR));
+        assertEquals(FunctionPlotView.RECURSIVE_COLOUR, view.statusColour());
+    }
+
+    /**
+     * The polynomial of 40 equispaced nodes swings to about 1e10 near the ends: outside its panel
+     * nothing of its colour is drawn, in the gap between the panels and below (clipped, not wrapped).
+     */
+    @Test
+    void swingsBeyondThePanelsAreClipped() {
+        FunctionSamples samples = mode(SampledFunction.RUNGE, NodeSet.EQUISPACED, 40);
+        assertTrue(samples.polynomial().maxError() > 1e4, "the case must leave both panels: " + samples.polynomial().maxError());
+        PGraphics g = Offscreen.render(new FunctionSamplesView(samples, Offscreen.FONTS));
+        SamplesFrame frame = samples.frame();
+        for (int x = frame.left(); x <= frame.right(); x++) {
+            for (int y = frame.bottom() + 2; y < frame.errorTop() - 1; y += 2) {
+                assertFalse(Pixels.close(Offscreen.pixel(g, x, y), FunctionPlotView.ITERATIVE_COLOUR, 40), x + ", " + y);
+            }
+            for (int y = frame.errorBottom() + 2; y < Sketch.SIZE; y += 3) {
+                assertFalse(Pixels.close(Offscreen.pixel(g, x, y), FunctionPlotView.ITERATIVE_COLOUR, 40), x + ", " + y);
+            }
+        }
+        assertTrue(samples.status().startsWith("Runge, 40 equispaced nodes: max error "), samples.status());
+    }
+
+    /** The snapshot holds what the issue names, and opens again to the very same JSON, offsets included. */
+    @Test
+    void theSnapshotHoldsTheStateAndOpensAgainToTheSameJson() throws java.io.IOException {
+        OpenerTest saved = new OpenerTest();
+        FunctionSamples samples = saved.samples;
+        samples.key('c', 0, 0);
+        samples.key('f', 0, 0);
+        SamplesFrame frame = samples.frame();
+        double x = frame.pixelX(samples.polynomial().node(2));
+        double y = frame.pixelY(samples.function(), samples.polynomial().datum(2));
+        samples.press(x, y);
+        samples.drag(x, y - 25);
+        samples.release();
+        JSONObject json = saved.views.get(3).snapshot();
+        assertEquals("function samples", json.getString("mode"));
+        assertEquals("abs", json.getString("function"));
+        assertEquals("chebyshev", json.getString("nodes"));
+        assertEquals(11, json.getInt("n"));
+        assertEquals("iterative", json.getString("method"));
+        assertEquals(11, json.getJSONArray("offsets").size());
+        assertEquals(samples.offset(2), json.getJSONArray("offsets").getDouble(2), 0);
+        assertEquals(0, json.getJSONArray("offsets").getDouble(3), 0);
+        assertEquals(samples.polynomial().maxError(), json.getDouble("maxError"), 0);
+        assertEquals(samples.polynomial().lebesgue(), json.getDouble("lebesgue"), 0);
+        java.nio.file.Path file = java.nio.file.Files.createTempFile("lagrange-samples-", ".json");
+        try {
+            java.nio.file.Files.writeString(file, json.toString());
+            OpenerTest reopened = new OpenerTest();
+            Opener.Opened opened = new Opener(file.getParent().resolve("none").toFile(),
+                    file.getParent().resolve("none").toFile(), reopened.views).open(file.toFile());
+            assertEquals(3, opened.view(), opened.message());
+            assertEquals(json.toString(), reopened.views.get(3).snapshot().toString());
+        } finally {
+            java.nio.file.Files.delete(file);
+        }
+        assertFalse(new FunctionSamplesView(mode(SampledFunction.RUNGE, NodeSet.EQUISPACED, 11), Offscreen.FONTS)
+                .snapshot().hasKey("offsets"), "no offsets when no sample is dragged");
+    }
+
     private static boolean awayFromSamples(SamplesFrame frame, SampledPolynomial p, int x, int pixels) {
         for (int i = 0; i < p.n(); i++) {
             if (Math.abs(frame.pixelX(p.node(i)) - x) < pixels) {

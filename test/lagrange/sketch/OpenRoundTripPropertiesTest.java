@@ -46,7 +46,7 @@ class OpenRoundTripPropertiesTest {
 
     private static final Arbitrary<Character> KEYS = Arbitraries.of(
             '0', '1', '2', '3', '9', 'r', 'i', 'R', 'r', ',', '.', '.', ' ', '\b',
-            '+', '-', 'c', 'a', 'A', '[', ']', 'g', 'v', 'u', 'j', 'G');
+            '+', '-', 'c', 'a', 'A', '[', ']', 'g', 'v', 'u', 'j', 'G', 'f', 'F');
 
     @Provide
     Arbitrary<List<Event>> events() {
@@ -55,7 +55,7 @@ class OpenRoundTripPropertiesTest {
                 .as(Event::new).list().ofMaxSize(40);
     }
 
-    /** A fresh window's three views. */
+    /** A fresh window's four views. */
     private static List<View> views() {
         return new OpenerTest().views;
     }
@@ -104,6 +104,12 @@ class OpenRoundTripPropertiesTest {
     @Property(tries = 300)
     void anAnimationOpensAsItWasSnapped(@ForAll("events") List<Event> events) throws IOException {
         roundTrip(2, events);
+    }
+
+    /** Presses and drags land on samples often enough: the mode starts with 11 of them across the plot. */
+    @Property(tries = 300)
+    void functionSamplesOpenAsTheyWereSnapped(@ForAll("events") List<Event> events) throws IOException {
+        roundTrip(3, events);
     }
 
     @Property(tries = 50)

@@ -21,6 +21,7 @@ import lagrange.animation.Keyframe;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.mode.Area;
 import lagrange.plot.FunctionPlot;
+import lagrange.samples.FunctionSamples;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -30,6 +31,8 @@ import org.junit.jupiter.params.provider.CsvSource;
 class OpenerTest {
 
     static final Path EXAMPLES = Path.of("data", "examples");
+    /** The function-samples mode's figures, which a file holds but the mode computes. */
+    private static final List<String> DERIVED = List.of("maxError", "lebesgue");
 
     @TempDir
     Path folder;
@@ -37,9 +40,11 @@ class OpenerTest {
     final FunctionPlot plot = new FunctionPlot(Sketch.SIZE, area());
     final SubdivisionCurve curve = new SubdivisionCurve(area());
     final AnimationModel animation = AnimationView.model(Sketch.SIZE, Sketch.SIZE);
+    final FunctionSamples samples = new FunctionSamples(area());
     final List<View> views = List.of(new FunctionPlotView(plot, Offscreen.FONTS),
             new SubdivisionCurveView(curve, Offscreen.FONTS),
-            new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE));
+            new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE),
+            new FunctionSamplesView(samples, Offscreen.FONTS));
 
     static Area area() {
         return Header.freeArea(Sketch.SIZE, Sketch.SIZE, NumberedDisk.DIAMETER / 2);
@@ -62,7 +67,7 @@ class OpenerTest {
     @Test
     void everyExampleOpensInItsModeWithItsTitleAndEverythingItHolds() throws IOException {
         List<Path> examples = examples();
-        assertEquals(7, examples.size(), "the lecture's examples: " + examples);
+        assertEquals(9, examples.size(), "the lecture's examples and Runge's two: " + examples);
         for (Path file : examples) {
             Map<?, ?> tree = (Map<?, ?>) JsonTree.parse(Files.readString(file));
             Opener.Opened opened = opener(EXAMPLES, folder).open(file.toFile());
@@ -72,7 +77,11 @@ class OpenerTest {
             // what the view writes now is what the file holds, all but the title
             Map<?, ?> written = (Map<?, ?>) JsonTree.of(view.snapshot());
             for (Object field : written.keySet()) {
-                if (tree.containsKey(field) && !field.equals("keyframes")) {
+                if (DERIVED.contains(field) && tree.containsKey(field)) {
+                    // computed over the plot's columns: the same, unless the stage changed its size
+                    assertEquals((Double) tree.get(field), (Double) written.get(field), 1e-3 * (Double) tree.get(field),
+                            file + ": " + field);
+                } else if (tree.containsKey(field) && !field.equals("keyframes")) {
                     assertEquals(tree.get(field), written.get(field), file + ": " + field);
                 }
             }
