@@ -91,7 +91,8 @@ public class Sketch extends PApplet {
         views = List.of(
                 new FunctionPlotView(new FunctionPlot(SIZE, points), fonts),
                 new SubdivisionCurveView(new SubdivisionCurve(points), fonts),
-                new AnimationView(AnimationView.model(SIZE, SIZE), fonts, SIZE, SIZE));
+                new AnimationView(AnimationView.model(SIZE, SIZE), fonts, SIZE, SIZE),
+                new FunctionSamplesView(new lagrange.samples.FunctionSamples(points), fonts));
         // the one argument after the class name: a snapshot's or an example's JSON to open
         opener = new Opener(new File(data, "examples"), sketchFile("pictures"), views);
         arguments.file().ifPresent(file -> show(opener.open(new File(file))));
