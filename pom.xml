@@ -81,6 +81,12 @@
         <directory>data</directory>
         <targetPath>data</targetPath>
       </resource>
+      <!-- src/ inside the jar as source/, so that the project page ('w', or the sketch's page argument) run from the
+           jar zips the sources of the very program that writes it (lagrange.page.SourceArchive) -->
+      <resource>
+        <directory>src</directory>
+        <targetPath>source</targetPath>
+      </resource>
     </resources>
     <testResources>
       <testResource>
@@ -264,6 +270,8 @@
               <excludedTestClasses>
                 <param>lagrange.sketch.*</param>
                 <param>lagrange.bench.*</param>
+                <!-- runs a browser: seconds a run, and the writer's unit tests cover the same code -->
+                <param>lagrange.page.*BrowserTest</param>
               </excludedTestClasses>
               <mutators><mutator>DEFAULTS</mutator></mutators>
               <mutationThreshold>90</mutationThreshold>

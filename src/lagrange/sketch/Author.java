@@ -20,6 +20,8 @@ final class Author {
 
     final String title;
     final String name;
+    /** The optional "email" of author.json (the project page shows it), "" when absent. */
+    final String email;
     /** Why author.json could not be read, shown in place of the name; "" when it was read or is absent. */
     final String authorProblem;
     /** The picture cropped to the box's shape, or null. */
@@ -44,6 +46,7 @@ final class Author {
         authorProblem = problem;
         title = author.getString("title", DEFAULT_TITLE);
         name = author.getString("name", "put your name in data/" + AUTHOR_FILE);
+        email = author.getString("email", "");
         File pictureFile = new File(data, PICTURE_FILE);
         PImage image = pictureFile.isFile() ? applet.loadImage(pictureFile.getAbsolutePath()) : null;
         picture = image != null && image.width > 0 ? cropped(image, boxWidth, boxHeight) : null;

@@ -7,13 +7,15 @@ import lagrange.files.DataFiles;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
 import lagrange.mode.Notice;
+import lagrange.page.ProjectPage;
 import lagrange.plot.FunctionPlot;
 import processing.core.PApplet;
 
 /**
  * The window: it hands each event to the current mode's model as plain numbers, and each frame
  * asks the mode's view to draw. TAB goes to the next mode; 'p' (or 'P') snaps a picture in every
- * mode, of a frame drawn without the sketch's notice, so that no picture shows an earlier snap's.
+ * mode, of a frame drawn without the sketch's notice, so that no picture shows an earlier snap's;
+ * 'w' (or 'W') writes the project page, pictures/index.html, as {@code --page} does with no window.
  */
 public class Sketch extends PApplet {
 
@@ -34,6 +36,9 @@ public class Sketch extends PApplet {
     private String opening = "";
 
     public static void main(String[] args) {
+        if (List.of(args).contains(ProjectPage.ARGUMENT)) { // write the project page, with no window
+            System.exit(ProjectPage.commandLine(new File("").getAbsoluteFile(), System.out, System.err));
+        }
         PApplet.main(Sketch.class, args);
     }
 
@@ -123,6 +128,8 @@ public class Sketch extends PApplet {
             current = (current + 1) % views.size();
         } else if (key == 'p' || key == 'P') {
             snapRequested = true;
+        } else if (key == 'w' || key == 'W') {
+            notice = new Notice(ProjectPage.write(sketchFile("")).message(), millis());
         } else if (key == 'o' || key == 'O') {
             show(opener.next());
         } else if (key != CODED) {

@@ -1,0 +1,118 @@
+package lagrange.page;
+
+import java.util.List;
+import java.util.regex.Pattern;
+
+/**
+ * The page's HTML, from what was found: the author, the face, the snapshots, the source, the
+ * jar and the explanation, in the lecture's order (who, then the pictures the program made, its
+ * source and the typed explanation). Every text from a file is escaped here; file names are the
+ * page's own or match the snapshots' pattern. No script and no link out of the folder (but the
+ * author's mailto).
+ */
+final class PageHtml {
+
+    /** The mark by which the page knows an index.html as one it wrote, which it may replace. */
+    static final String GENERATOR = "<meta name=\"generator\" content=\"Lagrange-Neville sketch: project page\">";
+    /** An address a mailto link can carry as it is; anything else is shown as text only. */
+    private static final Pattern ADDRESS = Pattern.compile("[^\\s@<>\"'?#&%]+@[^\\s@<>\"'?#&%]+");
+
+    /**
+     * What the page shows.
+     *
+     * @param author the title, name and email
+     * @param face the face picture's size when it was copied beside the page, else null
+     * @param faceProblem why there is no face picture, "" when there is one
+     * @param snapshots the snapshots, newest first
+     * @param sourceFiles how many files source.zip holds, 0 when there is none
+     * @param jar whether lagrange-neville.jar lies beside the page
+     * @param explanation the typed explanation's Markdown, null when there is none
+     */
+    record Content(PageAuthor author, ImageSize face, String faceProblem, List<SnapshotList.Entry> snapshots,
+            int sourceFiles, boolean jar, String explanation) {
+    }
+
+    private PageHtml() {
+    }
+
+    static String html(Content page) {
+        PageAuthor author = page.author();
+        String name = Html.escape(author.name());
+        StringBuilder out = new StringBuilder("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n")
+                .append("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n")
+                .append(GENERATOR).append('\n')
+                .append("<title>").append(Html.escape(author.title())).append(" \u2013 ").append(name).append("</title>\n")
+                .append("<style>\n").append(PageStyle.CSS).append("</style>\n</head>\n<body>\n<header>\n");
+        if (page.face() != null) {
+            out.append("<img class=\"face\" src=\"").append(ProjectPage.FACE).append("\" alt=\"The face of ").append(name)
+                    .append("\" ").append(page.face().attributes()).append(">\n");
+        }
+        out.append("<h1>").append(Html.escape(author.title())).append("</h1>\n<p class=\"name\">").append(name).append("</p>\n");
+        String email = author.email();
+        if (!email.isEmpty()) {
+            String shown = Html.escape(email);
+            out.append("<p class=\"email\">").append(ADDRESS.matcher(email).matches()
+                    ? "<a href=\"mailto:" + shown + "\">" + shown + "</a>" : shown).append("</p>\n");
+        }
+        problem(out, author.problem());
+        problem(out, page.faceProblem());
+        out.append("</header>\n<main>\n");
+        pictures(out, page.snapshots());
+        program(out, page.sourceFiles(), page.jar());
+        out.append("<section id=\"explanation\">\n<h2>How Neville's algorithm works</h2>\n")
+                .append(page.explanation() == null
+                        ? "<p class=\"problem\">No explanation yet: write it in data/" + ProjectPage.EXPLANATION
+                                + " and write this page again.</p>\n"
+                        : Explanation.html(page.explanation()))
+                .append("</section>\n</main>\n<footer>\n<p>Written by the sketch: key w in its window, or <code>")
+                .append(ProjectPage.ARGUMENT).append("</code> on its command line.</p>\n</footer>\n</body>\n</html>\n");
+        return out.toString();
+    }
+
+    private static void problem(StringBuilder out, String problem) {
+        if (!problem.isEmpty()) {
+            out.append("<p class=\"problem\">").append(Html.escape(problem)).append("</p>\n");
+        }
+    }
+
+    private static void pictures(StringBuilder out, List<SnapshotList.Entry> snapshots) {
+        out.append("<section id=\"pictures\">\n<h2>Pictures made by the program</h2>\n");
+        if (snapshots.isEmpty()) {
+            out.append("<p class=\"problem\">No snapshots yet: press p in the sketch's window, then w to write this page again.</p>\n");
+        } else {
+            out.append("<p>").append(snapshots.size()).append(snapshots.size() == 1 ? " snapshot" : " snapshots")
+                    .append(", newest first, each snapped with p in the sketch. Its JSON opens it again: press o in the window, or run <code>java -jar ")
+                    .append(ProjectPage.JAR).append(' ').append(snapshots.get(0).json().isEmpty() ? "P000.json" : snapshots.get(0).json())
+                    .append("</code> in this folder.</p>\n");
+        }
+        for (SnapshotList.Entry snapshot : snapshots) {
+            String caption = Html.escape(snapshot.caption().get(0));
+            out.append("<figure id=\"").append(snapshot.name()).append("\">\n<img src=\"").append(snapshot.picture())
+                    .append("\" alt=\"Snapshot ").append(snapshot.name()).append(": ").append(caption).append('"')
+                    .append(snapshot.size() == null ? "" : " " + snapshot.size().attributes()).append(">\n")
+                    .append("<figcaption><span class=\"snapshot-name\">").append(snapshot.name()).append("</span>: ").append(caption);
+            for (String line : snapshot.caption().subList(1, snapshot.caption().size())) {
+                out.append("<br>\n").append(Html.escape(line));
+            }
+            if (!snapshot.json().isEmpty()) {
+                out.append("<br>\n<a href=\"").append(snapshot.json()).append("\">").append(snapshot.json()).append("</a>");
+            }
+            out.append("</figcaption>\n</figure>\n");
+        }
+        out.append("</section>\n");
+    }
+
+    private static void program(StringBuilder out, int sourceFiles, boolean jar) {
+        out.append("<section id=\"program\">\n<h2>The program</h2>\n<ul>\n<li>");
+        out.append(sourceFiles > 0
+                ? "The source code: <a href=\"" + ProjectPage.SOURCES + "\">" + ProjectPage.SOURCES + "</a>, the "
+                        + sourceFiles + " files of src/."
+                : "The source code was not found: write this page from the project's folder (it has src/) or from the jar.");
+        out.append("</li>\n<li>");
+        out.append(jar
+                ? "The interactive program: <a href=\"" + ProjectPage.JAR + "\">" + ProjectPage.JAR
+                        + "</a>; run it with <code>java -jar " + ProjectPage.JAR + "</code> (Java 17 or newer)."
+                : "The interactive program: put " + ProjectPage.JAR + " beside this page and write it again.");
+        out.append("</li>\n</ul>\n</section>\n");
+    }
+}

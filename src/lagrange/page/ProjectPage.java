@@ -1,0 +1,161 @@
+package lagrange.page;
+
+import java.io.File;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.io.PrintStream;
+import java.net.URL;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.nio.file.StandardOpenOption;
+import java.util.Arrays;
+import java.util.List;
+import lagrange.files.DataFiles;
+
+/**
+ * The lecture's Personal Project Page, written by the sketch: pictures/index.html with the title,
+ * name, face and email of data/author.json and data/pic.jpg, every snapshot in pictures/ with a
+ * caption from its JSON, a zip of the source, the jar when it lies beside the page, and the typed
+ * explanation of data/explanation.md. A static page that needs nothing outside its folder.
+ *
+ * <p>It never touches a snapshot. It replaces only the three files it writes (index.html, the
+ * face's copy, source.zip), and only when it wrote them before: a file of that name that it did
+ * not write stops it before anything is written.
+ */
+public final class ProjectPage {
+
+    /** The sketch's command-line argument that writes the page and ends, with no window. */
+    public static final String ARGUMENT = "--page";
+    static final String PAGE = "index.html";
+    static final String FACE = "face.jpg";
+    static final String SOURCES = "source.zip";
+    static final String JAR = "lagrange-neville.jar";
+    static final String EXPLANATION = "explanation.md";
+    static final String PICTURE = "pic.jpg";
+
+    /**
+     * What writing the page did.
+     *
+     * @param written whether the page was written
+     * @param message what to tell the user: where the page went, or why it was not written
+     */
+    public record Result(boolean written, String message) {
+    }
+
+    private ProjectPage() {
+    }
+
+    /**
+     * Writes {@code working}/pictures/index.html from {@code working}'s data/ (else the program's
+     * own, as the sketch reads it) and the program's sources.
+     */
+    public static Result write(File working) {
+        return write(DataFiles.folder(working), new File(working, "pictures"),
+                ProjectPage.class.getResource(SourceArchive.MARKER), working);
+    }
+
+    /**
+     * {@link #ARGUMENT}: writes the page for {@code working}, says what it did on {@code out}
+     * (or {@code err} when it could not), and returns the exit status, 0 when written.
+     */
+    public static int commandLine(File working, PrintStream out, PrintStream err) {
+        Result result = write(working);
+        (result.written() ? out : err).println(result.message());
+        return result.written() ? 0 : 1;
+    }
+
+    /** Writes the page into {@code pictures}; {@code sourceMarker} finds the program's own sources. */
+    static Result write(File data, File pictures, URL sourceMarker, File working) {
+        if (!pictures.isDirectory() && !pictures.mkdirs()) {
+            return refused(pictures + " cannot be made");
+        }
+        File page = new File(pictures, PAGE);
+        boolean ownPage = isOurPage(page);
+        File picture = new File(data, PICTURE);
+        for (File target : List.of(page, new File(pictures, FACE), new File(pictures, SOURCES))) {
+            boolean ours = !target.exists() || target.equals(page) && ownPage
+                    || target.getName().equals(FACE) && target.isFile() && (ownPage || sameBytes(target, picture))
+                    || target.getName().equals(SOURCES) && target.isFile() && SourceArchive.isOurs(target);
+            if (!ours) {
+                return refused(pictures.getName() + "/" + target.getName()
+                        + " is not one the sketch wrote: move it away and write the page again");
+            }
+        }
+        try {
+            int sourceFiles = replace(pictures, SOURCES, zip -> SourceArchive.write(sourceMarker, working, zip));
+            ImageSize face = ImageSize.of(picture);
+            if (face != null) {
+                replace(pictures, FACE, copy -> (int) Files.copy(picture.toPath(), copy));
+            }
+            File explanation = new File(data, EXPLANATION);
+            List<SnapshotList.Entry> snapshots = SnapshotList.of(pictures);
+            String html = PageHtml.html(new PageHtml.Content(PageAuthor.read(data), face,
+                    face != null ? "" : picture.isFile() ? "data/" + PICTURE + " is not a picture"
+                            : "no face picture: put one in data/" + PICTURE + " and write this page again",
+                    snapshots, sourceFiles, new File(pictures, JAR).isFile(),
+                    // bytes that are no UTF-8 (a text saved in another encoding) show as U+FFFD on the page
+                    explanation.isFile() ? new String(Files.readAllBytes(explanation.toPath()), StandardCharsets.UTF_8) : null));
+            replace(pictures, PAGE, out -> {
+                out.write(html.getBytes(StandardCharsets.UTF_8));
+                return 1;
+            });
+            return new Result(true, "wrote " + pictures.getName() + "/" + PAGE + " with " + snapshots.size()
+                    + (snapshots.size() == 1 ? " snapshot" : " snapshots") + ": open it in a browser");
+        } catch (IOException | RuntimeException failed) {
+            return refused("a file in " + pictures + " could not be written or read (" + failed + ")");
+        }
+    }
+
+    private static Result refused(String why) {
+        return new Result(false, "cannot write the page: " + why);
+    }
+
+    /** True when {@code page} is an index.html this class wrote (it bears {@link PageHtml#GENERATOR}). */
+    private static boolean isOurPage(File page) {
+        try {
+            return page.isFile() && Files.readString(page.toPath(), StandardCharsets.UTF_8).contains(PageHtml.GENERATOR);
+        } catch (IOException | RuntimeException unreadable) {
+            return false;
+        }
+    }
+
+    private static boolean sameBytes(File a, File b) {
+        try {
+            return b.isFile() && Arrays.equals(Files.readAllBytes(a.toPath()), Files.readAllBytes(b.toPath()));
+        } catch (IOException unreadable) {
+            return false;
+        }
+    }
+
+    /** What fills a new file; returns how much it wrote, 0 for nothing worth keeping. */
+    private interface Filling {
+        int fill(OutputStream out) throws IOException;
+    }
+
+    /**
+     * Fills a new temporary file beside {@code name} and then puts it in place of {@code name} in
+     * one move, so that a failure halfway leaves the old file whole; a filling that wrote nothing
+     * (0) leaves the old file as it was.
+     *
+     * @return what the filling returned
+     */
+    private static int replace(File folder, String name, Filling filling) throws IOException {
+        // a new name of its own, made with the folder's usual permissions, which a web server reads
+        Path temporary = folder.toPath().resolve("." + name + "-" + ProcessHandle.current().pid() + "-" + System.nanoTime());
+        try {
+            int written;
+            try (OutputStream out = Files.newOutputStream(temporary, StandardOpenOption.CREATE_NEW)) {
+                written = filling.fill(out);
+            }
+            if (written > 0) {
+                Files.move(temporary, folder.toPath().resolve(name),
+                        StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+            }
+            return written;
+        } finally {
+            Files.deleteIfExists(temporary);
+        }
+    }
+}
