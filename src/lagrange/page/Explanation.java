@@ -21,8 +21,8 @@ final class Explanation {
     private static final Pattern BULLET = Pattern.compile("[-*]\\s+(.*)");
     private static final Pattern NUMBERED = Pattern.compile("\\d{1,9}[.)]\\s+(.*)");
     private static final Pattern CODE = Pattern.compile("`([^`]+)`");
-    private static final Pattern STRONG = Pattern.compile("\\*\\*(\\S(?:.*?\\S)?)\\*\\*");
-    private static final Pattern EMPHASIS = Pattern.compile("(?<![\\w])_(\\S(?:.*?\\S)?)_(?![\\w])");
+    private static final Pattern STRONG = Pattern.compile("\\*\\*(\\S(?:.*?\\S)??)\\*\\*");
+    private static final Pattern EMPHASIS = Pattern.compile("(?<![\\w])_(\\S(?:.*?\\S)??)_(?![\\w])");
     private static final String FENCE = "```";
     /** The page's own headings are h1 (the title) and h2 (its sections): the text's start at h3. */
     private static final int FIRST_LEVEL = 3;
