@@ -2,7 +2,6 @@ package lagrange.page;
 
 import java.io.File;
 import java.io.IOException;
-import java.util.Iterator;
 import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.stream.ImageInputStream;
@@ -20,11 +19,9 @@ record ImageSize(int width, int height) {
     /** The size of the picture in {@code file}; null when it is missing or no picture Java reads. */
     static ImageSize of(File file) {
         try (ImageInputStream in = ImageIO.createImageInputStream(file)) {
-            Iterator<ImageReader> readers = in == null ? null : ImageIO.getImageReaders(in);
-            if (readers == null || !readers.hasNext()) {
-                return null;
-            }
-            ImageReader reader = readers.next();
+            // a file ImageIO cannot open is a null stream, which getImageReaders refuses (an
+            // IllegalArgumentException); a file no reader knows, none (a NoSuchElementException)
+            ImageReader reader = ImageIO.getImageReaders(in).next();
             try {
                 reader.setInput(in);
                 return new ImageSize(reader.getWidth(0), reader.getHeight(0));

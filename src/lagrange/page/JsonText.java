@@ -58,33 +58,30 @@ final class JsonText {
     private Map<String, Object> object(int depth) {
         Map<String, Object> object = new LinkedHashMap<>();
         at++;
-        if (nextIs('}')) {
-            return object;
+        if (!nextIs('}')) {
+            do {
+                skipSpace();
+                if (peek() != '"') {
+                    throw problem("a name in quotes expected");
+                }
+                String name = string();
+                expect(':');
+                object.put(name, value(depth + 1));
+            } while (nextIs(','));
+            expect('}');
         }
-        do {
-            skipSpace();
-            if (peek() != '"') {
-                throw problem("a name in quotes expected");
-            }
-            String name = string();
-            skipSpace();
-            expect(':');
-            object.put(name, value(depth + 1));
-        } while (nextIs(','));
-        expect('}');
         return object;
     }
 
     private List<Object> array(int depth) {
         List<Object> array = new ArrayList<>();
         at++;
-        if (nextIs(']')) {
-            return array;
+        if (!nextIs(']')) {
+            do {
+                array.add(value(depth + 1));
+            } while (nextIs(','));
+            expect(']');
         }
-        do {
-            array.add(value(depth + 1));
-        } while (nextIs(','));
-        expect(']');
         return array;
     }
 

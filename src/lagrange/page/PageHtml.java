@@ -82,7 +82,7 @@ final class PageHtml {
         } else {
             out.append("<p>").append(snapshots.size()).append(snapshots.size() == 1 ? " snapshot" : " snapshots")
                     .append(", newest first, each snapped with p in the sketch. Its JSON opens it again: press o in the window, or run <code>java -jar ")
-                    .append(ProjectPage.JAR).append(' ').append(snapshots.get(0).json().isEmpty() ? "P000.json" : snapshots.get(0).json())
+                    .append(ProjectPage.JAR).append(' ').append(snapshots.get(0).name()).append(".json")
                     .append("</code> in this folder.</p>\n");
         }
         for (SnapshotList.Entry snapshot : snapshots) {

@@ -71,19 +71,12 @@ public final class ProjectPage {
         if (!pictures.isDirectory() && !pictures.mkdirs()) {
             return refused(pictures + " cannot be made");
         }
-        File page = new File(pictures, PAGE);
-        boolean ownPage = isOurPage(page);
         File picture = new File(data, PICTURE);
-        for (File target : List.of(page, new File(pictures, FACE), new File(pictures, SOURCES))) {
-            boolean ours = !target.exists() || target.equals(page) && ownPage
-                    || target.getName().equals(FACE) && target.isFile() && (ownPage || sameBytes(target, picture))
-                    || target.getName().equals(SOURCES) && target.isFile() && SourceArchive.isOurs(target);
-            if (!ours) {
-                return refused(pictures.getName() + "/" + target.getName()
-                        + " is not one the sketch wrote: move it away and write the page again");
-            }
-        }
         try {
+            String foreign = foreignFile(pictures, picture);
+            if (!foreign.isEmpty()) {
+                return refused(pictures.getName() + "/" + foreign + " is not one the sketch wrote: move it away and write the page again");
+            }
             int sourceFiles = replace(pictures, SOURCES, zip -> SourceArchive.write(sourceMarker, working, zip));
             ImageSize face = ImageSize.of(picture);
             if (face != null) {
@@ -91,9 +84,7 @@ public final class ProjectPage {
             }
             File explanation = new File(data, EXPLANATION);
             List<SnapshotList.Entry> snapshots = SnapshotList.of(pictures);
-            String html = PageHtml.html(new PageHtml.Content(PageAuthor.read(data), face,
-                    face != null ? "" : picture.isFile() ? "data/" + PICTURE + " is not a picture"
-                            : "no face picture: put one in data/" + PICTURE + " and write this page again",
+            String html = PageHtml.html(new PageHtml.Content(PageAuthor.read(data), face, faceProblem(face, picture),
                     snapshots, sourceFiles, new File(pictures, JAR).isFile(),
                     // bytes that are no UTF-8 (a text saved in another encoding) show as U+FFFD on the page
                     explanation.isFile() ? new String(Files.readAllBytes(explanation.toPath()), StandardCharsets.UTF_8) : null));
@@ -108,25 +99,43 @@ public final class ProjectPage {
         }
     }
 
+    /**
+     * The first of the page's own file names that {@code pictures} holds a file of that the page
+     * did not write, "" when there is none. The face's copy is the page's when the page is, or
+     * when it is the very picture (the page deleted since).
+     */
+    private static String foreignFile(File pictures, File picture) throws IOException {
+        File page = new File(pictures, PAGE);
+        boolean ownPage = isOurPage(page);
+        File face = new File(pictures, FACE);
+        File sources = new File(pictures, SOURCES);
+        if (page.exists() && !ownPage) {
+            return PAGE;
+        }
+        if (face.exists() && !(face.isFile() && (ownPage || sameBytes(face, picture)))) {
+            return FACE;
+        }
+        return sources.exists() && !(sources.isFile() && SourceArchive.isOurs(sources)) ? SOURCES : "";
+    }
+
+    private static String faceProblem(ImageSize face, File picture) {
+        return face != null ? ""
+                : picture.isFile() ? "data/" + PICTURE + " is not a picture"
+                : "no face picture: put one in data/" + PICTURE + " and write this page again";
+    }
+
     private static Result refused(String why) {
         return new Result(false, "cannot write the page: " + why);
     }
 
     /** True when {@code page} is an index.html this class wrote (it bears {@link PageHtml#GENERATOR}). */
-    private static boolean isOurPage(File page) {
-        try {
-            return page.isFile() && Files.readString(page.toPath(), StandardCharsets.UTF_8).contains(PageHtml.GENERATOR);
-        } catch (IOException | RuntimeException unreadable) {
-            return false;
-        }
+    private static boolean isOurPage(File page) throws IOException {
+        // decoded leniently: a page of the student's own in another encoding is simply not ours
+        return page.isFile() && new String(Files.readAllBytes(page.toPath()), StandardCharsets.UTF_8).contains(PageHtml.GENERATOR);
     }
 
-    private static boolean sameBytes(File a, File b) {
-        try {
-            return b.isFile() && Arrays.equals(Files.readAllBytes(a.toPath()), Files.readAllBytes(b.toPath()));
-        } catch (IOException unreadable) {
-            return false;
-        }
+    private static boolean sameBytes(File a, File b) throws IOException {
+        return b.isFile() && Arrays.equals(Files.readAllBytes(a.toPath()), Files.readAllBytes(b.toPath()));
     }
 
     /** What fills a new file; returns how much it wrote, 0 for nothing worth keeping. */

@@ -45,9 +45,9 @@ final class SnapshotList {
                 pictures.add(m);
             }
         }
-        // the number decides; of P7.jpg and P007.jpg (both 7) the longer name goes first
+        // the number decides; of P7.jpg and P007.jpg (both 7), the name, so that the order is always the same
         pictures.sort(Comparator.comparing((Matcher m) -> Integer.parseInt(m.group(1)))
-                .thenComparing(m -> m.group(0).length()).reversed());
+                .thenComparing(m -> m.group(0)).reversed());
         List<Entry> entries = new ArrayList<>();
         for (Matcher m : pictures) {
             entries.add(entry(folder, m.group(0)));

@@ -80,8 +80,7 @@ final class SourceArchive {
                 // the files' own time would make the same sources a different zip on every build
                 entry.setTime(0);
                 out.putNextEntry(entry);
-                Files.copy(file, out);
-                out.closeEntry();
+                Files.copy(file, out); // the next entry, or the end of the zip, closes this one
             }
         }
         return files.size();

@@ -37,6 +37,7 @@ class JsonTextTest {
     @Test
     void readsAValueThatIsNoObject() {
         assertEquals(7.0, JsonText.parse("7"));
+        assertEquals(List.of(100.0, -0.5, 2.0), JsonText.parse("[1e+2,-5E-1,2]"), "signed exponents");
         assertEquals("x", JsonText.parse("\"x\""));
         assertNull(JsonText.parse(" null "));
         assertEquals(List.of(List.of(), List.of(1.0)), JsonText.parse("[[],[1]]"));
@@ -116,5 +117,8 @@ class JsonTextTest {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                 () -> JsonText.parse(new String(tooDeep)));
         assertTrue(e.getMessage().endsWith("nesting deeper than " + JsonText.MAX_DEPTH), e.getMessage());
+        String objects = "{\"a\":".repeat(JsonText.MAX_DEPTH + 1) + "1" + "}".repeat(JsonText.MAX_DEPTH + 1);
+        IllegalArgumentException inObjects = assertThrows(IllegalArgumentException.class, () -> JsonText.parse(objects));
+        assertTrue(inObjects.getMessage().endsWith("nesting deeper than " + JsonText.MAX_DEPTH), "objects count too");
     }
 }

@@ -80,6 +80,7 @@ class ProjectPageTest {
             assertTrue(html.contains("<span class=\"snapshot-name\">P000</span>: function plot, 5 points, recursive<br>\n"
                     + "<a href=\"P000.json\">P000.json</a></figcaption>"), html);
             assertTrue(html.contains("animation, 2 keyframes"), html);
+            assertTrue(html.contains("<p>3 snapshots, newest first"), html);
             assertTrue(html.contains("java -jar lagrange-neville.jar P010.json"), "the newest as the example: " + html);
         }
     }
@@ -89,8 +90,11 @@ class ProjectPageTest {
         try (PageFolder folder = PageFolder.withAuthor()) {
             folder.snapshot("P001", "{\"mode\": \"function plot\", ", Color.RED, Color.RED, Color.RED, Color.RED);
             folder.snapshot("P002", null, Color.RED, Color.RED, Color.RED, Color.RED);
-            folder.write();
+            Files.write(folder.pictures.resolve("P003.jpg"), new byte[] {1, 2, 3});
+            assertEquals("wrote pictures/index.html with 3 snapshots: open it in a browser", folder.write().message());
             String html = folder.html();
+            assertTrue(html.contains("<img src=\"P003.jpg\" alt=\"Snapshot P003: no P003.json beside this picture,"
+                    + " so what it shows is unknown\">"), "no size for what is no picture: " + html);
             assertTrue(html.contains("<img src=\"P001.jpg\" alt=\"Snapshot P001: P001.json could not be read (not JSON at"
                     + " character 27: the text ends too soon), so what it shows is unknown\""), html);
             assertTrue(html.contains("<a href=\"P001.json\">"), "the broken file is still linked: " + html);
@@ -113,6 +117,7 @@ class ProjectPageTest {
             assertTrue(Files.size(folder.pictures.resolve("source.zip")) > 0);
             assertTrue(html.contains("<a href=\"lagrange-neville.jar\">lagrange-neville.jar</a>"), html);
             assertTrue(html.contains("<h3>Blend</h3>\n<p>Lerp, then <strong>lerp</strong> the lerps.</p>"), html);
+            assertFalse(html.contains("face picture") || html.contains("not a picture"), "no word of a missing face: " + html);
         }
     }
 
@@ -205,6 +210,26 @@ class ProjectPageTest {
                 assertEquals(before.keySet(), after.keySet(), "nothing written beside " + foreign);
                 assertArrayEquals(before.get(folder.pictures.resolve(foreign)), after.get(folder.pictures.resolve(foreign)));
             }
+        }
+    }
+
+    @Test
+    void oneSnapshotIsSaidSo() throws IOException {
+        try (PageFolder folder = PageFolder.withAuthor()) {
+            folder.snapshot("P004", null, Color.RED, Color.RED, Color.RED, Color.RED);
+            assertEquals("wrote pictures/index.html with 1 snapshot: open it in a browser", folder.write().message());
+            assertTrue(folder.html().contains("<p>1 snapshot, newest first"), folder.html());
+            assertTrue(folder.html().contains("java -jar lagrange-neville.jar P004.json"), folder.html());
+        }
+    }
+
+    @Test
+    void aPageOfTheStudentsOwnInAnotherEncodingIsNotReplaced() throws IOException {
+        try (PageFolder folder = PageFolder.withAuthor()) {
+            byte[] latin1 = "<html>Zo\u00eb".getBytes(java.nio.charset.StandardCharsets.ISO_8859_1);
+            Files.write(folder.pictures.resolve("index.html"), latin1);
+            assertFalse(folder.write().written());
+            assertArrayEquals(latin1, Files.readAllBytes(folder.pictures.resolve("index.html")));
         }
     }
 

@@ -23,7 +23,12 @@ class SnapshotListTest {
                 folder.snapshot(name, "{\"mode\": \"animation\"}", GREY);
             }
             List<String> names = SnapshotList.of(folder.pictures.toFile()).stream().map(SnapshotList.Entry::name).toList();
-            assertEquals(List.of("P1000", "P010", "P009", "P9", "P002", "P000"), names);
+            assertEquals(List.of("P1000", "P010", "P9", "P009", "P002", "P000"), names);
+            for (String same : List.of("P01", "P0001", "P1", "P001")) {
+                folder.snapshot(same, null, GREY);
+            }
+            assertEquals(List.of("P1", "P01", "P001", "P0001", "P000"), SnapshotList.of(folder.pictures.toFile()).stream()
+                    .map(SnapshotList.Entry::name).toList().subList(5, 10), "one number, by name, the same every time");
         }
     }
 

@@ -62,6 +62,9 @@ class SourceArchiveTest {
             ByteArrayOutputStream again = new ByteArrayOutputStream();
             SourceArchive.write(folder.working.toUri().toURL(), folder.working.toFile(), again);
             assertArrayEquals(zip.toByteArray(), again.toByteArray(), "the same sources, the same zip; a file URL is no jar");
+            try (ZipInputStream in = new ZipInputStream(new ByteArrayInputStream(zip.toByteArray()))) {
+                assertEquals(0, in.getNextEntry().getTime(), "no file's time, so a later build zips the same bytes");
+            }
         }
     }
 

@@ -1,0 +1,41 @@
+package lagrange.sketch;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+
+/** In the real window: 'w' writes pictures/index.html with the snapshots so far, and 'W' again. */
+class ProjectPageWindowTest {
+
+    @Test
+    void wWritesThePageWithTheSnapshotsSoFar() throws Exception {
+        try (RealWindow window = new RealWindow()) {
+            window.key("p");
+            window.awaitPicture("P000.json");
+            window.key("w");
+            String page = read(window.awaitPicture("index.html"));
+            assertTrue(page.contains("<p class=\"name\">Window Test</p>"), page);
+            assertTrue(page.contains("<img src=\"P000.jpg\" alt=\"Snapshot P000: function plot, 5 points, recursive\""), page);
+            assertTrue(window.listPictures().contains("face.jpg"), window.listPictures().toString());
+
+            window.key("Tab");
+            window.key("p");
+            window.awaitPicture("P001.json");
+            window.key("shift+w");
+            long end = System.currentTimeMillis() + 10_000;
+            while (!read(window.pictures.resolve("index.html")).contains("P001.jpg") && System.currentTimeMillis() < end) {
+                Thread.sleep(100);
+            }
+            page = read(window.pictures.resolve("index.html"));
+            assertTrue(page.indexOf("<img src=\"P001.jpg\" alt=\"Snapshot P001: curve by subdivision, 0 points")
+                    < page.indexOf("<img src=\"P000.jpg\""), "W wrote it again, newest first: " + page);
+        }
+    }
+
+    private static String read(Path file) throws java.io.IOException {
+        return Files.readString(file, StandardCharsets.UTF_8);
+    }
+}
