@@ -22,6 +22,8 @@ final class Author {
 
     final String title;
     final String name;
+    /** The optional "email" of author.json (the project page shows it), "" when absent. */
+    final String email;
     /** Why author.json could not be read, shown in place of the name; "" when it was read or is absent. */
     final String authorProblem;
     /** The picture cropped to the box's shape, or null. */
@@ -39,7 +41,7 @@ final class Author {
         String problem = "";
         if (authorFile.isFile()) {
             try {
-                author = texts(JsonTree.read(authorFile), "title", "name");
+                author = texts(JsonTree.read(authorFile), "title", "name", "email");
             } catch (ReadProblem unreadable) {
                 problem = "data/" + AUTHOR_FILE + " could not be read: "
                         + shortened((unreadable.field().isEmpty() ? "it " : "") + unreadable.getMessage());
@@ -49,6 +51,7 @@ final class Author {
         authorProblem = problem;
         title = shown(author, "title", DEFAULT_TITLE);
         name = shown(author, "name", "put your name in data/" + AUTHOR_FILE);
+        email = shown(author, "email", "");
         File pictureFile = DataFiles.file(data, PICTURE_FILE);
         PImage image = pictureFile.isFile() ? applet.loadImage(pictureFile.getAbsolutePath()) : null;
         picture = image != null && image.width > 0 ? cropped(image, boxWidth, boxHeight) : null;

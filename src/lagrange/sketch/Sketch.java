@@ -7,6 +7,7 @@ import lagrange.files.DataFiles;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
 import lagrange.mode.Notice;
+import lagrange.page.ProjectPage;
 import lagrange.plot.FunctionPlot;
 import lagrange.window.Arguments;
 import lagrange.window.Layout;
@@ -17,7 +18,8 @@ import processing.core.PApplet;
  * and each frame asks the {@link Frame} to draw the mode's view on the stage, scaled into the
  * window as the {@link Layout} says, with its panels in the column. TAB goes to the next mode;
  * 'p' (or 'P') snaps a picture in every mode, of a frame drawn without the sketch's notice, so
- * that no picture shows an earlier snap's.
+ * that no picture shows an earlier snap's; 'w' (or 'W') writes the project page,
+ * pictures/index.html, as {@code --page} does with no window.
  */
 public class Sketch extends PApplet {
 
@@ -43,11 +45,15 @@ public class Sketch extends PApplet {
     private Layout layout = Layout.of(SIZE, SIZE, 0);
 
     public static void main(String[] args) {
+        Arguments arguments = null;
         try {
-            Arguments.parse(List.of(args));
+            arguments = Arguments.parse(List.of(args));
         } catch (IllegalArgumentException wrong) {
             System.err.println("lagrange-neville: " + wrong.getMessage());
             System.exit(2);
+        }
+        if (arguments.page()) { // write the project page, with no window
+            System.exit(ProjectPage.commandLine(new File("").getAbsoluteFile(), System.out, System.err));
         }
         PApplet.main(Sketch.class, args);
     }
@@ -167,6 +173,8 @@ public class Sketch extends PApplet {
             current = (current + 1) % views.size();
         } else if (key == 'p' || key == 'P') {
             snapRequested = true;
+        } else if (key == 'w' || key == 'W') {
+            notice = new Notice(ProjectPage.write(sketchFile("")).message(), millis());
         } else if (key == 'o' || key == 'O') {
             show(opener.next());
         } else if (key != CODED) {
