@@ -232,8 +232,9 @@ public final class Neville {
      * (1 - s) a + s b, computed from the nearer end: a + s (b - a) for s up to 1/2, else
      * b - (1 - s)(b - a). This is exactly a at s = 0, exactly b at s = 1 and exactly a when
      * a == b, the three cases that make the polynomial pass exactly through its constraints.
+     * {@link CatmullRom}'s pyramid blends with it too, for the same three reasons.
      */
-    private static double blend(double a, double b, double s) {
+    static double blend(double a, double b, double s) {
         return s <= 0.5 ? a + s * (b - a) : b - (1 - s) * (b - a);
     }
 }
