@@ -6,7 +6,7 @@ import lagrange.Subdivision.Parametrization;
 
 /**
  * Which curves the curve mode shows and how: the t-values of the lecture's scheme, the J-spline's
- * s, and whether the J-spline and the global polynomial are drawn beside it. s moves in quarters
+ * s, and whether the J-spline, the Catmull-Rom curve and the global polynomial are drawn beside it. s moves in quarters
  * and is kept as a count of quarters, so that every value it takes is exact and its name is found
  * by an exact comparison.
  */
@@ -15,6 +15,11 @@ public final class CurveSettings {
     /** The least and the most s, in quarters: -1 and 3 (beyond them J_s only wiggles or shrinks). */
     static final int MIN_QUARTERS = -4;
     static final int MAX_QUARTERS = 12;
+    /**
+     * The Catmull-Rom curve's knot exponent: centripetal, the one of the family that never makes a
+     * cusp or a loop within an edge (Yuksel, Schaefer and Keyser 2011).
+     */
+    public static final double CATMULL_ROM_ALPHA = 1.0 / 2;
     /** J_0.5, Rossignac's own compromise between passing through the points and smoothing them. */
     private static final int DEFAULT_QUARTERS = 2;
     private static final double QUARTER = 1.0 / 4;
@@ -55,9 +60,10 @@ public final class CurveSettings {
 
     /**
      * As a file left them: the t-values, s (to the nearest quarter within -1..3, as '[' and ']'
-     * keep it), and which of the J-spline and the global polynomial are shown.
+     * keep it), and which of the J-spline, the global polynomial and the Catmull-Rom curve are shown.
      */
-    void restore(Parametrization parametrization, double s, boolean jSplineShown, boolean globalShown) {
+    void restore(Parametrization parametrization, double s, boolean jSplineShown, boolean globalShown,
+            boolean catmullRomShown) {
         this.parametrization = parametrization;
         quarters = (int) Math.max(MIN_QUARTERS, Math.min(Math.round(s / QUARTER), MAX_QUARTERS));
         shown.retainAll(EnumSet.of(Scheme.LECTURE));
@@ -67,6 +73,9 @@ public final class CurveSettings {
         if (globalShown) {
             shown.add(Scheme.GLOBAL);
         }
+        if (catmullRomShown) {
+            shown.add(Scheme.CATMULL_ROM);
+        }
     }
 
     /** Whether {@code scheme} is drawn; the lecture's always is. */
@@ -74,7 +83,7 @@ public final class CurveSettings {
         return shown.contains(scheme);
     }
 
-    /** Shows a hidden J-spline or global polynomial, hides a shown one. */
+    /** Shows a hidden J-spline, Catmull-Rom or global curve, hides a shown one. */
     void toggle(Scheme scheme) {
         if (scheme == Scheme.LECTURE) {
             throw new IllegalArgumentException("the lecture's curve is always shown");

@@ -13,9 +13,10 @@ import java.util.Optional;
  *     or "uniform"; "chordal" in files from before there was a choice
  * @param jSpline the J-spline curve (issue 12), when the file says whether it is shown
  * @param global whether the global polynomial curve (issue 12) is shown
+ * @param catmullRom whether the centripetal Catmull-Rom curve (issue 18) is shown
  */
 public record CurveState(List<Point> points, int levels, String parametrization, Optional<JSpline> jSpline,
-                         boolean global) {
+                         boolean global, boolean catmullRom) {
 
     /** One clicked point, in window pixels. */
     public record Point(double x, double y) {
@@ -27,5 +28,11 @@ public record CurveState(List<Point> points, int levels, String parametrization,
 
     public CurveState {
         points = List.copyOf(points);
+    }
+
+    /** A state from before issue 18: the Catmull-Rom curve hidden. */
+    public CurveState(List<Point> points, int levels, String parametrization, Optional<JSpline> jSpline,
+            boolean global) {
+        this(points, levels, parametrization, jSpline, global, false);
     }
 }

@@ -4,6 +4,7 @@ import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
 import java.util.function.UnaryOperator;
+import lagrange.CatmullRom;
 import lagrange.Subdivision;
 import lagrange.mode.Area;
 
@@ -16,7 +17,8 @@ import lagrange.mode.Area;
  */
 public final class Curves {
 
-    private static final Scheme[] SUBDIVISIONS = {Scheme.LECTURE, Scheme.J_SPLINE};
+    /** The curves made of each edge's neighbours alone, which a drag refines again only near the point. */
+    private static final Scheme[] SUBDIVISIONS = {Scheme.LECTURE, Scheme.J_SPLINE, Scheme.CATMULL_ROM};
 
     private final List<double[]> points;
     private final Area area;
@@ -50,8 +52,8 @@ public final class Curves {
     }
 
     /**
-     * The keys that choose the curves: 'u' the lecture's next t-values, 'j' / 'g' show or hide
-     * the J-spline / the global polynomial, '[' / ']' s a quarter down / up (upper case as lower).
+     * The keys that choose the curves: 'u' the lecture's next t-values, 'j' / 'c' / 'g' show or
+     * hide the J-spline / the Catmull-Rom curve / the global polynomial, '[' / ']' s a quarter down / up (upper case as lower).
      * Returns what the window should say, or "".
      */
     String key(char key) {
@@ -61,6 +63,7 @@ public final class Curves {
                 forget(Scheme.LECTURE);
             }
             case 'j', 'J' -> toggle(Scheme.J_SPLINE);
+            case 'c', 'C' -> toggle(Scheme.CATMULL_ROM);
             case 'g', 'G' -> {
                 toggle(Scheme.GLOBAL);
                 globalWasOutside = false;
@@ -115,8 +118,9 @@ public final class Curves {
 
     void levelsChanged(int levels) {
         this.levels = levels;
-        forget(Scheme.LECTURE);
-        forget(Scheme.J_SPLINE);
+        for (Scheme scheme : SUBDIVISIONS) {
+            forget(scheme);
+        }
     }
 
     private void forget(Scheme scheme) {
@@ -126,7 +130,8 @@ public final class Curves {
 
     /**
      * The curve of {@code scheme} through the points: (m - 1) 2^levels + 1 points for m distinct
-     * clicked points for the subdivisions, {@link #step}-spaced samples for the global one. The
+     * clicked points for the subdivisions and Catmull-Rom (2^levels samples an edge, as many as the
+     * lecture's curve has), {@link #step}-spaced samples for the global one. The
      * array is the model's own: read it, do not keep or change it.
      */
     public double[][] points(Scheme scheme) {
@@ -158,12 +163,27 @@ public final class Curves {
     /** The subdivision of {@code scheme} with the current level and settings, counting the points it makes. */
     private UnaryOperator<double[][]> refinement(Scheme scheme) {
         return clicked -> {
-            double[][] curve = scheme == Scheme.LECTURE
-                    ? Subdivision.refine(clicked, levels, settings.parametrization())
-                    : Subdivision.jSpline(clicked, levels, settings.s());
+            double[][] curve = switch (scheme) {
+                case LECTURE -> Subdivision.refine(clicked, levels, settings.parametrization());
+                case J_SPLINE -> Subdivision.jSpline(clicked, levels, settings.s());
+                // a double click is one point, as the subdivisions merge it: an edge of length 0 has no knots
+                default -> CatmullRom.sample(mergingRepeats(clicked), 1 << levels, CurveSettings.CATMULL_ROM_ALPHA);
+            };
             refinedPoints += curve.length;
             return curve;
         };
+    }
+
+    /** The points without consecutive repeats (compared with ==, as the subdivisions merge them). */
+    private static double[][] mergingRepeats(double[][] clicked) {
+        List<double[]> kept = new java.util.ArrayList<>();
+        for (double[] p : clicked) {
+            double[] last = kept.isEmpty() ? null : kept.get(kept.size() - 1);
+            if (last == null || last[0] != p[0] || last[1] != p[1]) {
+                kept.add(p);
+            }
+        }
+        return kept.toArray(double[][]::new);
     }
 
     /** Counts the computations of {@code scheme}'s curve, so that a view redoes its work only after one. */

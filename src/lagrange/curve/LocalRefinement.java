@@ -19,7 +19,10 @@ import java.util.function.UnaryOperator;
  * </ul>
  *
  * So refining points i - 5 to i + 5 gives the curve from i - 3 to i + 3 to the bit, with the
- * very operations of a whole refinement: 10 edges of work instead of 29 for 30 points.
+ * very operations of a whole refinement: 10 edges of work instead of 29 for 30 points. The
+ * Catmull-Rom curve ({@link lagrange.CatmullRom}) reaches less: each segment is made of its edge's
+ * four neighbours alone (point i moves only the curve between points i - 2 and i + 2), and a
+ * part's phantom ends bend only its first and last segment; the same bounds hold for it.
  */
 final class LocalRefinement {
 

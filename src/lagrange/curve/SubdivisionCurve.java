@@ -10,8 +10,8 @@ import lagrange.mode.Mode;
 
 /**
  * Part B of the lecture: points the user clicks, in order, and the smooth curve through them
- * refined by {@link Subdivision}; beside it, on request, the lecture's "other schemes": a J-spline
- * and the global polynomial. Each curve is computed again only after an edit it depends on, when
+ * refined by {@link Subdivision}; beside it, on request, the lecture's "other schemes": a J-spline,
+ * a Catmull-Rom curve and the global polynomial. Each curve is computed again only after an edit it depends on, when
  * it is next asked for.
  */
 public final class SubdivisionCurve implements Mode {
@@ -68,7 +68,8 @@ public final class SubdivisionCurve implements Mode {
         curves.levelsChanged(levels);
         settings.restore(Subdivision.Parametrization.valueOf(state.parametrization().toUpperCase(Locale.ROOT)),
                 state.jSpline().map(CurveState.JSpline::s).orElse(settings.s()),
-                state.jSpline().map(CurveState.JSpline::shown).orElse(settings.shows(Scheme.J_SPLINE)), state.global());
+                state.jSpline().map(CurveState.JSpline::shown).orElse(settings.shows(Scheme.J_SPLINE)), state.global(),
+                state.catmullRom());
         // last: an edit makes every curve out of date, for the new settings as for the new points
         edit(() -> {
             points.clear();
@@ -86,7 +87,7 @@ public final class SubdivisionCurve implements Mode {
     @Override
     public String help() {
         return "click: add a point   drag: move it   r / R: level down / up   BACKSPACE: remove last\n"
-                + "SPACE: clear   u: t-values   j: J-spline   [ / ]: its s   g: global polynomial";
+                + "SPACE: clear   u: t-values   j: J-spline   [ / ]: its s   c: Catmull-Rom   g: global polynomial";
     }
 
     @Override

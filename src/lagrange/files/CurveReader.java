@@ -9,7 +9,7 @@ import lagrange.curve.CurveState;
  * A curve's fields: {@code points} [{x, y}, ...] and {@code levels}; and the schemes of issue
  * 12, each optional, with the defaults of the files written before them: {@code parametrization}
  * ("chordal"), {@code jSpline} {shown, s} (not in the file: the curve keeps its own), and
- * {@code global} (false).
+ * {@code global} (false); and issue 18's {@code catmullRom} (false).
  */
 final class CurveReader {
 
@@ -34,6 +34,7 @@ final class CurveReader {
             jSpline = Optional.of(new CurveState.JSpline(j.get().bool("shown"), j.get().number("s")));
         }
         boolean global = file.has("global") && file.bool("global");
-        return new CurveState(points, levels, parametrization, jSpline, global);
+        boolean catmullRom = file.has("catmullRom") && file.bool("catmullRom");
+        return new CurveState(points, levels, parametrization, jSpline, global, catmullRom);
     }
 }

@@ -44,6 +44,7 @@ final class CurveLegend {
                 yield "J-spline s = " + CurveSettings.format(settings.s()) + (name.isEmpty() ? "" : ": " + name);
             }
             case GLOBAL -> "global polynomial, chordal t";
+            case CATMULL_ROM -> "Catmull-Rom, centripetal t";
         };
     }
 

@@ -17,17 +17,18 @@ import processing.data.JSONObject;
 
 /**
  * Draws Part B: the clicked points as numbered disks, their thin control polygon, the thick
- * curve of the lecture's scheme, and, when asked for, the J-spline and the global polynomial in
- * colours of their own, named in a legend.
+ * curve of the lecture's scheme, and, when asked for, the J-spline, the Catmull-Rom curve and the
+ * global polynomial in colours of their own, named in a legend.
  */
 final class SubdivisionCurveView implements View {
 
     static final int CURVE_COLOUR = 0xFF1040C0;
     static final int J_SPLINE_COLOUR = 0xFFE07800;
     static final int GLOBAL_COLOUR = 0xFF18A038;
+    static final int CATMULL_ROM_COLOUR = 0xFF9C27B0;
     static final int POLYGON_COLOUR = 0xFFB8B8B8;
     /** Back to front: the lecture's curve, the one this mode is about, on top. */
-    private static final Scheme[] DRAWING_ORDER = {Scheme.GLOBAL, Scheme.J_SPLINE, Scheme.LECTURE};
+    private static final Scheme[] DRAWING_ORDER = {Scheme.GLOBAL, Scheme.J_SPLINE, Scheme.CATMULL_ROM, Scheme.LECTURE};
 
     private final SubdivisionCurve curve;
     private final Fonts fonts;
@@ -47,6 +48,7 @@ final class SubdivisionCurveView implements View {
             case LECTURE -> CURVE_COLOUR;
             case J_SPLINE -> J_SPLINE_COLOUR;
             case GLOBAL -> GLOBAL_COLOUR;
+            case CATMULL_ROM -> CATMULL_ROM_COLOUR;
         };
     }
 
@@ -120,7 +122,7 @@ final class SubdivisionCurveView implements View {
             points.append(new JSONObject().setDouble("x", curve.x(i)).setDouble("y", curve.y(i)));
         }
         CurveSettings settings = curve.settings();
-        return new JSONObject()
+        JSONObject json = new JSONObject()
                 .setInt("format", SnapshotReader.FORMAT)
                 .setString("mode", curve.name())
                 .setJSONArray("points", points)
@@ -130,5 +132,9 @@ final class SubdivisionCurveView implements View {
                         .setBoolean("shown", settings.shows(Scheme.J_SPLINE))
                         .setDouble("s", settings.s()))
                 .setBoolean("global", settings.shows(Scheme.GLOBAL));
+        if (settings.shows(Scheme.CATMULL_ROM)) {
+            json.setBoolean("catmullRom", true);
+        }
+        return json;
     }
 }

@@ -109,6 +109,18 @@ class CurveRestoreTest {
         assertEquals(0.75, curve.settings().s());
     }
 
+    @Test
+    void theCatmullRomCurveIsShownAsTheFileSaysAndHiddenInOlderFiles() {
+        List<CurveState.Point> points = List.of(p(100, 200), p(120, 205), p(300, 250), p(500, 200));
+        assertEquals("", curve.restore(new CurveState(points, 2, "chordal", Optional.empty(), false, true)));
+        assertTrue(curve.settings().shows(Scheme.CATMULL_ROM));
+        double[][] clicked = {{100, 200}, {120, 205}, {300, 250}, {500, 200}};
+        assertTrue(java.util.Arrays.deepEquals(lagrange.CatmullRom.sample(clicked, 4, 0.5),
+                curve.curves().points(Scheme.CATMULL_ROM)), "centripetal, 2^level samples an edge");
+        assertEquals("", curve.restore(state(2, p(100, 200), p(300, 250))));
+        assertTrue(!curve.settings().shows(Scheme.CATMULL_ROM), "a file without the field: hidden");
+    }
+
     private double restoredS(double s) {
         curve.restore(new CurveState(List.of(p(100, 200), p(300, 250)), 2, "chordal",
                 Optional.of(new CurveState.JSpline(false, s)), false));

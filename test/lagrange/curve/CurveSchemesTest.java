@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import lagrange.CatmullRom;
 import lagrange.Subdivision;
 import lagrange.Subdivision.Parametrization;
 import org.junit.jupiter.api.Test;
@@ -58,6 +59,53 @@ class CurveSchemesTest {
     }
 
     @Test
+    void cShowsTheCentripetalCatmullRomCurveWithTheLecturesPointsPerEdge() {
+        clickAll(CLICKS);
+        keys("c");
+        assertTrue(curve.settings().shows(Scheme.CATMULL_ROM));
+        assertArrayEquals(CatmullRom.sample(CLICKS, 8, 0.5), curves.points(Scheme.CATMULL_ROM));
+        assertEquals(8, curves.step(Scheme.CATMULL_ROM));
+        keys("R");
+        assertArrayEquals(CatmullRom.sample(CLICKS, 16, 0.5), curves.points(Scheme.CATMULL_ROM), "2^level per edge");
+        assertEquals(curve.refined().length, curves.points(Scheme.CATMULL_ROM).length, "as many as the lecture's curve");
+        keys("rrrr");
+        assertArrayEquals(CLICKS, curves.points(Scheme.CATMULL_ROM), "level 0: the points themselves");
+        assertEquals("", curve.message());
+        keys("C");
+        assertFalse(curve.settings().shows(Scheme.CATMULL_ROM), "C acts as c");
+    }
+
+    /** A point dragged exactly onto its neighbour is one point, as the subdivisions merge it: no refusal. */
+    @Test
+    void aPointOnItsNeighbourIsMergedForCatmullRom() {
+        clickAll(CLICKS);
+        keys("c");
+        curve.press(CLICKS[2][0], CLICKS[2][1]);
+        curve.drag(CLICKS[1][0], CLICKS[1][1]);
+        double[][] merged = {CLICKS[0], CLICKS[1], CLICKS[3], CLICKS[4], CLICKS[5]};
+        assertArrayEquals(CatmullRom.sample(merged, 8, 0.5), curves.points(Scheme.CATMULL_ROM));
+        assertEquals(curve.refined().length, curves.points(Scheme.CATMULL_ROM).length);
+    }
+
+    /** A drag recomputes the Catmull-Rom curve only near the point, and the result is the whole curve's, to the bit. */
+    @Test
+    void aDragRecomputesCatmullRomOnlyNearThePointToTheBit() {
+        double[][] zigzag = new double[14][];
+        for (int i = 0; i < zigzag.length; i++) {
+            zigzag[i] = new double[] {30 + 40 * i, i % 2 == 0 ? 200 : 400 + 3 * i};
+        }
+        clickAll(zigzag);
+        keys("c");
+        curves.points(Scheme.CATMULL_ROM);
+        int made = curves.refinedPoints;
+        curve.press(zigzag[7][0], zigzag[7][1]);
+        curve.drag(zigzag[7][0] + 13, zigzag[7][1] - 31);
+        zigzag[7] = new double[] {zigzag[7][0] + 13, zigzag[7][1] - 31};
+        assertArrayEquals(CatmullRom.sample(zigzag, 8, 0.5), curves.points(Scheme.CATMULL_ROM));
+        assertEquals(10 * 8 + 1, curves.refinedPoints - made, "points 2 to 12: ten edges, not thirteen");
+    }
+
+    @Test
     void sIsRefusedBeyondItsRangeAndAStepWhileHiddenSaysHowToSeeIt() {
         clickAll(CLICKS);
         keys("]");
@@ -93,10 +141,12 @@ class CurveSchemesTest {
     @Test
     void eachCurveIsComputedOnlyWhenWhatItDependsOnChanged() {
         clickAll(CLICKS);
-        keys("jg");
+        keys("jgc");
         curves.points(Scheme.LECTURE);
         curves.points(Scheme.J_SPLINE);
         curves.points(Scheme.GLOBAL);
+        curves.points(Scheme.CATMULL_ROM);
+        int catmullRom = curves.version(Scheme.CATMULL_ROM);
         int lecture = curves.version(Scheme.LECTURE);
         int jSpline = curves.version(Scheme.J_SPLINE);
         int global = curves.version(Scheme.GLOBAL);
@@ -108,6 +158,7 @@ class CurveSchemesTest {
         assertEquals(lecture, curves.version(Scheme.LECTURE), "frames without an edit cost nothing");
         assertEquals(jSpline, curves.version(Scheme.J_SPLINE));
         assertEquals(global, curves.version(Scheme.GLOBAL));
+        assertEquals(catmullRom, curves.version(Scheme.CATMULL_ROM));
         keys("]");
         assertEquals(jSpline + 1, versionsAfterAFrame(Scheme.J_SPLINE), "s changes the J-spline");
         assertEquals(lecture, curves.version(Scheme.LECTURE), "but not the lecture's curve");
@@ -116,15 +167,18 @@ class CurveSchemesTest {
         assertEquals(lecture + 1, versionsAfterAFrame(Scheme.LECTURE), "the t-values change the lecture's curve");
         assertEquals(jSpline + 1, curves.version(Scheme.J_SPLINE), "not the J-spline");
         assertEquals(global, curves.version(Scheme.GLOBAL), "nor the global one, always chordal");
+        assertEquals(catmullRom, curves.version(Scheme.CATMULL_ROM), "nor Catmull-Rom, always centripetal");
         keys("R");
         assertEquals(lecture + 2, versionsAfterAFrame(Scheme.LECTURE), "the level changes both subdivisions");
         assertEquals(jSpline + 2, curves.version(Scheme.J_SPLINE));
         assertEquals(global, curves.version(Scheme.GLOBAL), "but not the polynomial");
+        assertEquals(catmullRom + 1, curves.version(Scheme.CATMULL_ROM), "and its points per edge");
         curve.press(CLICKS[2][0], CLICKS[2][1]);
         curve.drag(CLICKS[2][0] + 5, CLICKS[2][1]);
         assertEquals(global + 1, versionsAfterAFrame(Scheme.GLOBAL), "a moved point changes every curve");
         assertEquals(lecture + 3, curves.version(Scheme.LECTURE));
         assertEquals(jSpline + 3, curves.version(Scheme.J_SPLINE));
+        assertEquals(catmullRom + 2, curves.version(Scheme.CATMULL_ROM));
     }
 
     private int versionsAfterAFrame(Scheme asked) {
@@ -143,7 +197,9 @@ class CurveSchemesTest {
         curve.refined();
         assertEquals(0, curves.version(Scheme.J_SPLINE));
         assertEquals(0, curves.version(Scheme.GLOBAL));
+        assertEquals(0, curves.version(Scheme.CATMULL_ROM));
         assertFalse(curves.comparing(Scheme.GLOBAL), "a hidden curve keeps no copy at a press");
+        assertFalse(curves.comparing(Scheme.CATMULL_ROM));
     }
 
     @Test
@@ -185,7 +241,7 @@ class CurveSchemesTest {
             zigzag[i] = new double[] {40 + 46 * i, i % 2 == 0 ? 200 : 400};
         }
         clickAll(zigzag);
-        keys("jg");
+        keys("jgc");
         curve.press(zigzag[6][0], zigzag[6][1]);
         curve.drag(zigzag[6][0], zigzag[6][1] + 30);
         for (Scheme scheme : Scheme.values()) {
@@ -209,11 +265,13 @@ class CurveSchemesTest {
     @Test
     void aCurveHiddenWhileAPointIsHeldLeavesNoPressTimeCopy() {
         clickAll(CLICKS);
-        keys("jg");
+        keys("jgc");
         curve.press(CLICKS[2][0], CLICKS[2][1]);
         curve.drag(CLICKS[2][0], CLICKS[2][1] + 40);
         assertTrue(curves.comparing(Scheme.J_SPLINE) && curves.comparing(Scheme.GLOBAL));
-        keys("jg");
+        assertTrue(curves.comparing(Scheme.CATMULL_ROM));
+        keys("jgc");
+        assertFalse(curves.comparing(Scheme.CATMULL_ROM), "hidden: its faded copy must not stay on the screen");
         assertFalse(curves.comparing(Scheme.J_SPLINE), "hidden: its faded copy must not stay on the screen");
         assertFalse(curves.comparing(Scheme.GLOBAL));
         assertTrue(curves.comparing(Scheme.LECTURE), "the curve still shown still shows what moved");

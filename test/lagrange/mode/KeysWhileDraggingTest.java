@@ -32,7 +32,7 @@ class KeysWhileDraggingTest {
 
     @ParameterizedTest(name = "key {0}")
     @ValueSource(chars = {'0', '1', '2', '3', '4', '5', '9', ',', '.', 'r', 'R', 'i', 's', 'S', ' ', '\b', '\u007f',
-        '+', '=', '-', 'c', 'a', 'A', '[', ']', 'g', 'p', 'P', 'j', 'u', 'v', 'o', '\t', 'x'})
+        '+', '=', '-', 'c', 'C', 'e', 'E', 'a', 'A', '[', ']', 'g', 'p', 'P', 'j', 'u', 'v', 'o', '\t', 'x'})
     void theFunctionPlotDragsOnlyAPointStillInUse(char key) {
         FunctionPlot plot = new FunctionPlot(600, 600);
         plot.press(590, 300); // point 4
@@ -47,14 +47,14 @@ class KeysWhileDraggingTest {
             }
             assertArrayEquals(before.get(i), after.get(i), "point " + i + " stays");
         }
-        if ("rRi".indexOf(key) >= 0) {
+        if ("rRieE".indexOf(key) >= 0) {
             assertArrayEquals(new double[] {300, 100}, after.get(4), "a key that changes no point leaves the drag on");
         }
     }
 
     @ParameterizedTest(name = "key {0}")
     @ValueSource(chars = {'0', '1', '2', '9', ',', '.', 'r', 'R', 'i', 's', 'S', ' ', '\b', '\u007f',
-        '+', '=', '-', 'c', 'a', 'A', '[', ']', 'g', 'p', 'P', 'j', 'u', 'v', 'o', '\t', 'x'})
+        '+', '=', '-', 'c', 'C', 'e', 'E', 'a', 'A', '[', ']', 'g', 'p', 'P', 'j', 'u', 'v', 'o', '\t', 'x'})
     void theCurveDragsOnlyAPointStillThere(char key) {
         SubdivisionCurve curve = new SubdivisionCurve(600, 600);
         curve.press(100, 100);
@@ -76,7 +76,7 @@ class KeysWhileDraggingTest {
             }
             assertArrayEquals(before.get(i), point, "point " + i + " stays");
         }
-        if ("rRsS".indexOf(key) >= 0) {
+        if ("rRsScC".indexOf(key) >= 0) {
             assertArrayEquals(new double[] {400, 400}, new double[] {curve.x(2), curve.y(2)},
                     "a key that changes no point leaves the drag on");
         }
@@ -84,7 +84,7 @@ class KeysWhileDraggingTest {
 
     @ParameterizedTest(name = "key {0}")
     @ValueSource(chars = {'0', '1', '2', '9', ',', '.', 'r', 'R', 'i', 's', 'S', ' ', '\b', '\u007f',
-        '+', '=', '-', 'c', 'a', 'A', '[', ']', 'g', 'p', 'P', 'j', 'u', 'v', 'o', '\t', 'x'})
+        '+', '=', '-', 'c', 'C', 'e', 'E', 'a', 'A', '[', ']', 'g', 'p', 'P', 'j', 'u', 'v', 'o', '\t', 'x'})
     void theAnimationDragsOnlyAKeyframeStillThere(char key) {
         AnimationModel model = new AnimationModel(600, 600);
         model.press(100, 100);

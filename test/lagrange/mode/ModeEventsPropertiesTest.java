@@ -43,7 +43,7 @@ class ModeEventsPropertiesTest {
     /** Every key some mode knows, and one none does. */
     private static final Arbitrary<Character> KEYS = Arbitraries.of(
             '0', '1', '2', '3', '4', '5', '9', 'r', 'i', 'R', 's', 'S', ',', '.', ' ', '\b', (char) 127,
-            '+', '=', '-', 'c', 'a', 'A', '[', ']', 'g', 'j', 'u', 'x');
+            '+', '=', '-', 'c', 'C', 'e', 'E', 'a', 'A', '[', ']', 'g', 'j', 'u', 'x');
 
     @Provide
     Arbitrary<List<Event>> gestures() {

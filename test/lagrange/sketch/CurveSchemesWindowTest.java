@@ -50,7 +50,11 @@ class CurveSchemesWindowTest {
                 model.key(key, 0, 0);
             }
             assertEquals(Subdivision.Parametrization.CENTRIPETAL, model.settings().parametrization());
+            assertFalse(data.hasKey("catmullRom"), "Catmull-Rom hidden: no field");
             for (Scheme scheme : Scheme.values()) {
+                if (!model.settings().shows(scheme)) {
+                    continue;
+                }
                 int checked = 0;
                 double[][] points = model.curves().points(scheme);
                 for (int k = 1; k < points.length; k += 2) {
@@ -80,7 +84,7 @@ class CurveSchemesWindowTest {
             }
         }
         for (Scheme other : Scheme.values()) {
-            if (other != scheme) {
+            if (other != scheme && model.settings().shows(other)) {
                 double[][] drawn = model.curves().points(other);
                 for (int k = 1; k < drawn.length; k++) {
                     if (toSegment(p, drawn[k - 1], drawn[k]) < APART) {

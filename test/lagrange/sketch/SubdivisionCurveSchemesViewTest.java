@@ -11,10 +11,12 @@ import org.junit.jupiter.api.Test;
 import processing.core.PGraphics;
 import processing.data.JSONObject;
 
-/** Offscreen renders of the curve mode's three curves, their legend, and the moved parts of a drag. */
+/** Offscreen renders of the curve mode's four curves, their legend, and the moved parts of a drag. */
 class SubdivisionCurveSchemesViewTest {
 
     private static final int[][] CLICKS = {{80, 470}, {150, 220}, {260, 330}, {360, 150}, {470, 300}, {540, 480}};
+    /** Six points with one short edge, as the example 7-curve-uniform-loop.json: uniform t loops there. */
+    private static final int[][] SHORT_EDGE = {{100, 450}, {140, 160}, {340, 140}, {360, 165}, {470, 460}, {560, 260}};
     /** Farther than this from every other curve, a curve's pixel can only be its own colour. */
     private static final double APART = 6;
 
@@ -31,7 +33,8 @@ class SubdivisionCurveSchemesViewTest {
     }
 
     /** How many of a curve's points, away from the disks, the legend and the other curves, show its colour. */
-    private static int[] pointsInColour(PGraphics g, Curves curves, Scheme scheme, int colour) {
+    private static int[] pointsInColour(PGraphics g, SubdivisionCurve curve, Scheme scheme, int colour) {
+        Curves curves = curve.curves();
         int checked = 0;
         int seen = 0;
         double[][] points = curves.points(scheme);
@@ -39,7 +42,7 @@ class SubdivisionCurveSchemesViewTest {
             int x = (int) Math.round(points[k][0]);
             int y = (int) Math.round(points[k][1]);
             if (x < 0 || !inDrawingArea(y) || x >= Sketch.SIZE || nearADisk(x, y) || inLegend(x, y)
-                    || nearAnother(curves, scheme, points[k])) {
+                    || nearAnother(curve, scheme, points[k])) {
                 continue;
             }
             checked++;
@@ -56,22 +59,25 @@ class SubdivisionCurveSchemesViewTest {
     }
 
     private static boolean nearADisk(int x, int y) {
-        for (int[] c : CLICKS) {
-            if (Math.hypot(c[0] - x, c[1] - y) < NumberedDisk.DIAMETER) {
-                return true;
+        for (int[][] clicks : new int[][][] {CLICKS, SHORT_EDGE}) {
+            for (int[] c : clicks) {
+                if (Math.hypot(c[0] - x, c[1] - y) < NumberedDisk.DIAMETER) {
+                    return true;
+                }
             }
         }
         return false;
     }
 
     private static boolean inLegend(int x, int y) {
-        return y < CurveLegend.TOP + 4 * CurveLegend.LINE && x > Sketch.SIZE / 2;
+        return y < CurveLegend.TOP + 5 * CurveLegend.LINE && x > Sketch.SIZE / 2;
     }
 
-    private static boolean nearAnother(Curves curves, Scheme scheme, double[] p) {
+    /** Whether p lies near another curve that {@code curve} shows. */
+    private static boolean nearAnother(SubdivisionCurve curve, Scheme scheme, double[] p) {
         for (Scheme other : Scheme.values()) {
-            if (other != scheme) {
-                double[][] drawn = curves.points(other);
+            if (other != scheme && curve.settings().shows(other)) {
+                double[][] drawn = curve.curves().points(other);
                 for (int k = 1; k < drawn.length; k++) {
                     if (toSegment(p, drawn[k - 1], drawn[k]) < APART) {
                         return true;
@@ -86,11 +92,24 @@ class SubdivisionCurveSchemesViewTest {
     void eachCurveIsDrawnInItsColourWhereItsPointsAre() {
         SubdivisionCurve curve = curveThrough(CLICKS, "jgRR");
         PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
-        for (Scheme scheme : Scheme.values()) {
-            int[] seen = pointsInColour(g, curve.curves(), scheme, SubdivisionCurveView.colour(scheme));
+        for (Scheme scheme : new Scheme[] {Scheme.LECTURE, Scheme.J_SPLINE, Scheme.GLOBAL}) {
+            int[] seen = pointsInColour(g, curve, scheme, SubdivisionCurveView.colour(scheme));
             assertTrue(seen[1] > 10, scheme + ": enough points apart from the others to check: " + seen[1]);
             assertEquals(seen[1], seen[0], scheme + " in its colour");
         }
+    }
+
+    /**
+     * Catmull-Rom keeps close to the lecture's chordal curve (both interpolate, both cubic-like):
+     * beside the lecture's uniform curve, which loops at the short edge, there is room to see it.
+     */
+    @Test
+    void theCatmullRomCurveIsDrawnInItsColourWhereItsPointsAre() {
+        SubdivisionCurve curve = curveThrough(SHORT_EDGE, "cuuRR");
+        PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
+        int[] seen = pointsInColour(g, curve, Scheme.CATMULL_ROM, SubdivisionCurveView.CATMULL_ROM_COLOUR);
+        assertTrue(seen[1] > 10, "enough points apart from the lecture's curve to check: " + seen[1]);
+        assertEquals(seen[1], seen[0], "Catmull-Rom in its colour");
     }
 
     @Test
@@ -110,7 +129,7 @@ class SubdivisionCurveSchemesViewTest {
         PGraphics g = Offscreen.render(new SubdivisionCurveView(up, Offscreen.FONTS));
         assertEquals(0, colourInRows(g, 0, Header.TOP_BAND - reach, SubdivisionCurveView.GLOBAL_COLOUR),
                 "nothing under the top band");
-        int[] seen = pointsInColour(g, up.curves(), Scheme.GLOBAL, SubdivisionCurveView.GLOBAL_COLOUR);
+        int[] seen = pointsInColour(g, up, Scheme.GLOBAL, SubdivisionCurveView.GLOBAL_COLOUR);
         assertTrue(seen[0] > 10, "but drawn between the bands: " + seen[0]);
         PGraphics upsideDownDrawn = Offscreen.render(new SubdivisionCurveView(down, Offscreen.FONTS));
         assertEquals(0, colourInRows(upsideDownDrawn, Sketch.SIZE - Header.BOTTOM_BAND + reach, Sketch.SIZE,
@@ -119,11 +138,11 @@ class SubdivisionCurveSchemesViewTest {
 
     @Test
     void hiddenCurvesAreNotDrawn() {
-        SubdivisionCurve shown = curveThrough(CLICKS, "jgRR");
+        SubdivisionCurve shown = curveThrough(CLICKS, "jgcRR");
         SubdivisionCurve curve = curveThrough(CLICKS, "RR");
         PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
-        for (Scheme scheme : new Scheme[] {Scheme.J_SPLINE, Scheme.GLOBAL}) {
-            int[] seen = pointsInColour(g, shown.curves(), scheme, SubdivisionCurveView.colour(scheme));
+        for (Scheme scheme : new Scheme[] {Scheme.J_SPLINE, Scheme.GLOBAL, Scheme.CATMULL_ROM}) {
+            int[] seen = pointsInColour(g, shown, scheme, SubdivisionCurveView.colour(scheme));
             assertEquals(0, seen[0], scheme + " hidden");
         }
     }
@@ -131,8 +150,9 @@ class SubdivisionCurveSchemesViewTest {
     @Test
     void theColoursDifferEnoughToTellTheCurvesApart() {
         int[] colours = {SubdivisionCurveView.CURVE_COLOUR, SubdivisionCurveView.J_SPLINE_COLOUR,
-            SubdivisionCurveView.GLOBAL_COLOUR, Header.MESSAGE_COLOUR, NumberedDisk.SELECTED_COLOUR};
-        for (int a = 0; a < 3; a++) {
+            SubdivisionCurveView.GLOBAL_COLOUR, SubdivisionCurveView.CATMULL_ROM_COLOUR, Header.MESSAGE_COLOUR,
+            NumberedDisk.SELECTED_COLOUR};
+        for (int a = 0; a < 4; a++) {
             for (int b = a + 1; b < colours.length; b++) {
                 assertFalse(Pixels.close(colours[a], colours[b], Pixels.TOLERANCE), a + " and " + b);
             }
@@ -141,9 +161,9 @@ class SubdivisionCurveSchemesViewTest {
 
     @Test
     void theLegendNamesEachCurveShownInItsColour() {
-        SubdivisionCurve curve = curveThrough(CLICKS, "jg]]");
+        SubdivisionCurve curve = curveThrough(CLICKS, "jgc]]");
         assertEquals(java.util.List.of("Neville subdivision, chordal t", "J-spline s = 1: cubic B-spline",
-                "global polynomial, chordal t"), CurveLegend.labels(curve.settings()));
+                "Catmull-Rom, centripetal t", "global polynomial, chordal t"), CurveLegend.labels(curve.settings()));
         PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
         Scheme[] order = Scheme.values();
         for (int line = 0; line < order.length; line++) {
@@ -154,6 +174,7 @@ class SubdivisionCurveSchemesViewTest {
         }
         curve.key('u', 0, 0);
         curve.key('g', 0, 0);
+        curve.key('c', 0, 0);
         assertEquals(java.util.List.of("Neville subdivision, centripetal t", "J-spline s = 1: cubic B-spline"),
                 CurveLegend.labels(curve.settings()));
         curve.key(']', 0, 0);
@@ -249,6 +270,45 @@ class SubdivisionCurveSchemesViewTest {
                 SubdivisionCurveView.CURVE_COLOUR), "beside point 2, dragged now, in full colour");
     }
 
+    /** As the other curves: while a point is held, Catmull-Rom's part that did not move is faded, the rest in full colour. */
+    @Test
+    void whileAPointIsHeldCatmullRomShowsWhatMoved() {
+        SubdivisionCurve curve = curveThrough(SHORT_EDGE, "cuuRR");
+        SubdivisionCurveView view = new SubdivisionCurveView(curve, Offscreen.FONTS);
+        curve.press(SHORT_EDGE[5][0], SHORT_EDGE[5][1]);
+        curve.drag(SHORT_EDGE[5][0], SHORT_EDGE[5][1] + 80);
+        PGraphics g = Offscreen.render(view);
+        Curves curves = curve.curves();
+        double[][] points = curves.points(Scheme.CATMULL_ROM);
+        int step = curves.step(Scheme.CATMULL_ROM);
+        int full = SubdivisionCurveView.CATMULL_ROM_COLOUR;
+        int pale = onWhite(CurveStroke.faded(full));
+        int[] checked = new int[2];
+        for (int k = 1; k < points.length; k += 2) {
+            double[] p = points[k];
+            int x = (int) Math.round(p[0]);
+            int y = (int) Math.round(p[1]);
+            boolean moved = curves.moved(Scheme.CATMULL_ROM, k);
+            assertEquals(k > 3 * step, moved, "sample " + k + ": only the segments from point 3 on move");
+            if (nearADisk(x, y) || inLegend(x, y) || nearAnother(curve, Scheme.CATMULL_ROM, p)
+                    || toCurve(p, curves.atPress(Scheme.LECTURE)) < APART) {
+                continue;
+            }
+            checked[moved ? 1 : 0]++;
+            assertTrue(Offscreen.near(g, x, y, 1, moved ? full : pale), "sample " + k + (moved ? " in full colour" : " faded"));
+            assertFalse(!moved && Offscreen.near(g, x, y, 1, full), "sample " + k + " not in full colour");
+        }
+        assertTrue(checked[0] > 5 && checked[1] > 5, "enough samples of each kind: " + checked[0] + ", " + checked[1]);
+    }
+
+    private static double toCurve(double[] p, double[][] curve) {
+        double distance = Double.POSITIVE_INFINITY;
+        for (int k = 1; k < curve.length; k++) {
+            distance = Math.min(distance, toSegment(p, curve[k - 1], curve[k]));
+        }
+        return distance;
+    }
+
     @Test
     void whileAPointIsHeldItsPolygonEdgesFollowItAndTheOthersStay() {
         int[][] zigzag = zigzag();
@@ -326,6 +386,9 @@ class SubdivisionCurveSchemesViewTest {
         assertTrue(json.getJSONObject("jSpline").getBoolean("shown"));
         assertEquals(0.75, json.getJSONObject("jSpline").getDouble("s"));
         assertFalse(json.getBoolean("global"));
+        assertFalse(json.hasKey("catmullRom"), "hidden: absent");
+        curve.key('c', 0, 0);
+        assertTrue(new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot().getBoolean("catmullRom"), "shown: true");
         curve.key('u', 0, 0);
         curve.key('j', 0, 0);
         curve.key('g', 0, 0);
