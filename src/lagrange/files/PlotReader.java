@@ -6,12 +6,14 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
 import lagrange.Neville.Method;
+import lagrange.plot.Explanation;
 import lagrange.plot.PlotState;
 
 /**
  * A function plot's fields: {@code constraints} [{t, y}, ...], {@code n}, {@code selected}
  * (absent, null or -1 for none), {@code method}, and the pyramid view's {@code probe} and
- * {@code level}, both or neither. The pyramid's {@code tableau} and {@code weights} follow from
+ * {@code level}, both or neither, and the explanation {@code explain} ("key idea", "uniqueness",
+ * "recursive" or "iterative"; absent when off). The pyramid's {@code tableau} and {@code weights} follow from
  * the rest and are not read.
  */
 final class PlotReader {
@@ -29,7 +31,9 @@ final class PlotReader {
         int n = file.integer("n");
         int selected = file.indexOrNone("selected");
         Method method = Method.valueOf(file.choice("method", METHODS).toUpperCase(Locale.ROOT));
-        return new PlotState(constraints, n, selected, method, pyramid(file));
+        Explanation explain = file.has("explain") ? Explanation.of(file.choice("explain", Explanation.LABELS))
+                : Explanation.OFF;
+        return new PlotState(constraints, n, selected, method, pyramid(file), explain);
     }
 
     private static Optional<PlotState.Pyramid> pyramid(Fields file) throws ReadProblem {

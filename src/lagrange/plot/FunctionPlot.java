@@ -21,6 +21,7 @@ public final class FunctionPlot implements Mode {
 
     private final Constraints constraints;
     private final Pyramid pyramid;
+    private final Explanations explanations;
     private final Grab grab = new Grab();
     private int selected = -1;
     private Method method = Method.RECURSIVE;
@@ -46,11 +47,12 @@ public final class FunctionPlot implements Mode {
         Arrays.setAll(xs, x -> x);
         curve = new PlotCurve(constraints, xs);
         pyramid = new Pyramid(constraints, xs);
+        explanations = new Explanations(constraints, xs, pyramid::probe);
     }
 
     /**
-     * Opens a saved plot: its constraints, n, selection, method and pyramid view (shown, probe,
-     * level; off when the state has none), by the plot's own rules ({@link Constraints#restore}:
+     * Opens a saved plot: its constraints, n, selection, method, pyramid view (shown, probe,
+     * level; off when the state has none) and explanation, by the plot's own rules ({@link Constraints#restore}:
      * the clamps and refusals the mouse and '.' get). Returns "" or what was refused; a refused
      * state changes nothing.
      */
@@ -68,6 +70,7 @@ public final class FunctionPlot implements Mode {
             method = state.method();
             pyramid.restore(state.pyramid().isPresent(), state.pyramid().map(PlotState.Pyramid::probe)
                     .orElse(pyramid.probe()), state.pyramid().map(PlotState.Pyramid::level).orElse(pyramid.level()));
+            explanations.restore(state.explain());
             notice = "";
             grab.end();
             curve.edited();
@@ -83,7 +86,7 @@ public final class FunctionPlot implements Mode {
     @Override
     public String help() {
         return "drag: move a point   0-9: select   r / i: recursive / iterative   , / .: fewer / more points\n"
-                + "v: Neville's pyramid   LEFT / RIGHT: its t*   UP / DOWN: its level   (. adds at the mouse)";
+                + "v: pyramid   LEFT / RIGHT: t*   UP / DOWN: level   e: explain   (. adds at the mouse)";
     }
 
     @Override
@@ -117,6 +120,8 @@ public final class FunctionPlot implements Mode {
             curve.edited();
         } else if (key == 'v') {
             pyramid.toggle();
+        } else if (key == 'e' || key == 'E') {
+            notice = explanations.next();
         } else if (key == ',') {
             if (constraints.n() == 1) {
                 notice = "at least one point: through one point the polynomial is a constant";
@@ -205,6 +210,11 @@ public final class FunctionPlot implements Mode {
     /** Neville's pyramid over this plot's constraints, shown or not ('v'). */
     public Pyramid pyramid() {
         return pyramid;
+    }
+
+    /** The lesson's explanations of this plot, shown one at a time ('e'), and what they compute. */
+    public Explanations explanations() {
+        return explanations;
     }
 
     /** The selected constraint, or -1 if none is. */

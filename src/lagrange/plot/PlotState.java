@@ -13,9 +13,10 @@ import lagrange.Neville.Method;
  * @param selected the selected constraint, or -1 for none
  * @param method recursive or iterative
  * @param pyramid the pyramid view (issue 11), when the file has it on
+ * @param explain the explanation shown (issue 18), OFF when the file has none
  */
 public record PlotState(List<Constraint> constraints, int n, int selected, Method method,
-                        Optional<Pyramid> pyramid) {
+                        Optional<Pyramid> pyramid, Explanation explain) {
 
     /** One constraint P(t) = y, in window pixels. */
     public record Constraint(double t, double y) {
@@ -27,5 +28,13 @@ public record PlotState(List<Constraint> constraints, int n, int selected, Metho
 
     public PlotState {
         constraints = List.copyOf(constraints);
+        if (explain == null) {
+            throw new IllegalArgumentException("explain is null: OFF when none is shown");
+        }
+    }
+
+    /** A state from before issue 18: no explanation shown. */
+    public PlotState(List<Constraint> constraints, int n, int selected, Method method, Optional<Pyramid> pyramid) {
+        this(constraints, n, selected, method, pyramid, Explanation.OFF);
     }
 }

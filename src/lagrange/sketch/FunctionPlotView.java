@@ -57,9 +57,11 @@ final class FunctionPlotView implements View {
             g.strokeWeight(CURVE_WEIGHT);
             polyline(g, curve);
         }
+        ExplanationOverlay.drawCurves(g, plot);
         if (pyramid.isShown()) {
             drawPyramid(g, pyramid, withPyramid);
         }
+        ExplanationOverlay.drawPanel(g, plot);
         drawConstraints(g);
     }
 
@@ -166,6 +168,9 @@ final class FunctionPlotView implements View {
                 .setString("method", plot.method().label());
         if (plot.selected() >= 0) {
             json.setInt("selected", plot.selected());
+        }
+        if (plot.explanations().shown() != lagrange.plot.Explanation.OFF) {
+            json.setString("explain", plot.explanations().shown().label());
         }
         Pyramid pyramid = plot.pyramid();
         if (pyramid.isShown()) {

@@ -400,6 +400,19 @@ class SubdivisionCurveSchemesViewTest {
         assertEquals("chordal", new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot().getString("parametrization"));
     }
 
+    /** Snapped, read back and restored: Catmull-Rom shown again, and the same JSON. */
+    @Test
+    void catmullRomComesBackFromItsSnapshot() throws lagrange.files.ReadProblem {
+        SubdivisionCurve curve = curveThrough(CLICKS, "c");
+        JSONObject json = new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot();
+        lagrange.files.Snapshot.Curve read = (lagrange.files.Snapshot.Curve) lagrange.files.SnapshotReader.read(
+                JsonTree.parse(json.toString()));
+        SubdivisionCurve reopened = curveThrough(new int[0][], "");
+        assertEquals("", reopened.restore(read.state()));
+        assertTrue(reopened.settings().shows(Scheme.CATMULL_ROM));
+        assertEquals(json.toString(), new SubdivisionCurveView(reopened, Offscreen.FONTS).snapshot().toString());
+    }
+
     /** The distance from p to the chord a-b, as drawn. */
     private static double toSegment(double[] p, double[] a, double[] b) {
         double dx = b[0] - a[0];

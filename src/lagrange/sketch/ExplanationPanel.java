@@ -1,0 +1,126 @@
+package lagrange.sketch;
+
+import java.awt.Font;
+import java.util.ArrayList;
+import java.util.List;
+import lagrange.plot.Explanations;
+import lagrange.plot.IterationTrace;
+import lagrange.plot.KeyIdea;
+import lagrange.plot.RecursionTrace;
+import processing.core.PConstants;
+import processing.core.PFont;
+import processing.core.PGraphics;
+
+/**
+ * The text of one of the lesson's explanations ({@link Explanations}): a title, the lecture's
+ * code where the slide shows code (in a fixed-width face, each line shortened, never wrapped,
+ * so that its indentation stays), and the lines the model computed, wrapped to the width given,
+ * each in its colour (the key idea's G, B and R lines in their curves' colours).
+ */
+final class ExplanationPanel implements TextPanel {
+
+    private static final PFont TEXT = new PFont(new Font(Font.SANS_SERIF, Font.PLAIN, 11), true);
+    private static final PFont TITLE = new PFont(new Font(Font.SANS_SERIF, Font.BOLD, 11), true);
+    private static final PFont CODE = new PFont(new Font(Font.MONOSPACED, Font.PLAIN, 10), true);
+    static final float MARGIN = 6;
+    static final float LINE = 13;
+    static final int CODE_COLOUR = 0xFF203060;
+    static final int TEXT_COLOUR = 0xFF000000;
+
+    private final String title;
+    private final List<String> code;
+    private final List<String> lines;
+    private final int[] colours;
+
+    /** A panel; {@code colours[i]} colours line i (lines beyond it are black). */
+    ExplanationPanel(String title, List<String> code, List<String> lines, int... colours) {
+        this.title = title;
+        this.code = code;
+        this.lines = lines;
+        this.colours = colours;
+    }
+
+    /** The panel of the explanation {@code explanations} shows, or null when it shows none. */
+    static ExplanationPanel of(Explanations explanations) {
+        String problem = explanations.problem();
+        String title = switch (explanations.shown()) {
+            case OFF -> null;
+            case KEY_IDEA -> "Key idea for n = 3: blend two linear interpolations";
+            case UNIQUENESS -> "Uniqueness of Lagrange interpolation, checked at every sample";
+            case RECURSIVE -> "Recursive implementation";
+            case ITERATIVE -> "Iterative implementation";
+        };
+        if (title == null) {
+            return null;
+        }
+        List<String> code = switch (explanations.shown()) {
+            case RECURSIVE -> RecursionTrace.CODE;
+            case ITERATIVE -> IterationTrace.CODE;
+            default -> List.of();
+        };
+        if (!problem.isEmpty()) {
+            return new ExplanationPanel(title, code, List.of(problem));
+        }
+        double t = explanations.probe();
+        return switch (explanations.shown()) {
+            case KEY_IDEA -> {
+                KeyIdea idea = explanations.keyIdea();
+                yield new ExplanationPanel(title, code, idea.lines(t), KeyIdeaCurves.G_COLOUR, KeyIdeaCurves.B_COLOUR,
+                        KeyIdeaCurves.R_COLOUR);
+            }
+            case UNIQUENESS -> new ExplanationPanel(title, code, explanations.uniqueness().lines());
+            case RECURSIVE -> new ExplanationPanel(title, code, explanations.recursion().lines());
+            default -> new ExplanationPanel(title, code, explanations.iteration().lines());
+        };
+    }
+
+    @Override
+    public float height(PGraphics g, float width) {
+        return MARGIN + LINE * (1 + code.size() + wrapped(g, width).size()) + MARGIN;
+    }
+
+    /** The computed lines wrapped to the width, each with the colour of the line it came from. */
+    private List<Part> wrapped(PGraphics g, float width) {
+        g.textFont(TEXT);
+        List<Part> out = new ArrayList<>();
+        for (int i = 0; i < lines.size(); i++) {
+            int colour = i < colours.length ? colours[i] : TEXT_COLOUR;
+            for (String part : TextFit.wrap(g, lines.get(i), Integer.MAX_VALUE, width - 2 * MARGIN)) {
+                out.add(new Part(part, colour));
+            }
+        }
+        return out;
+    }
+
+    @Override
+    public void draw(PGraphics g, float x, float y, float w, float h) {
+        g.noStroke();
+        g.fill(PyramidPanel.BACKGROUND);
+        g.rect(x, y, w, h);
+        g.textAlign(PConstants.LEFT, PConstants.TOP);
+        float room = w - 2 * MARGIN;
+        float line = y + MARGIN;
+        g.textFont(TITLE);
+        g.fill(TEXT_COLOUR);
+        g.text(TextFit.shorten(g, title, room), x + MARGIN, line);
+        line += LINE;
+        g.textFont(CODE);
+        g.fill(CODE_COLOUR);
+        for (String codeLine : code) {
+            g.text(TextFit.shorten(g, codeLine, room), x + MARGIN, line);
+            line += LINE;
+        }
+        for (Part part : wrapped(g, w)) {
+            if (line + LINE > y + h) {
+                break; // a rectangle lower than height() asked for cuts the text, never spills it
+            }
+            g.fill(part.colour());
+            g.text(part.text(), x + MARGIN, line);
+            line += LINE;
+        }
+    }
+
+    /** One wrapped line and its colour. */
+    private record Part(String text, int colour) {
+    }
+}
