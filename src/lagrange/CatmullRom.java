@@ -25,6 +25,9 @@ package lagrange;
  */
 public final class CatmullRom {
 
+    /** The longest array a JVM is sure to allocate. */
+    private static final long MOST_SAMPLES = Integer.MAX_VALUE - 8;
+
     private CatmullRom() {
     }
 
@@ -148,7 +151,8 @@ public final class CatmullRom {
         if (points == null) {
             throw new IllegalArgumentException("points is null");
         }
-        if (points.length > 1 && (long) (points.length - 1) * perEdge + 1 > Integer.MAX_VALUE - 8) {
+        // (m - 1) perEdge + 1 samples; one point or none make one or none, whatever perEdge
+        if ((long) (points.length - 1) * perEdge + 1 > MOST_SAMPLES) {
             throw new IllegalArgumentException(points.length + " points with perEdge = " + perEdge
                     + " make more samples than an array holds");
         }

@@ -174,7 +174,10 @@ class CatmullRomTest {
     @Test
     void aCurveBeyondTheDoubleRangeIsRefusedByName() {
         double big = Double.MAX_VALUE / 2;
-        assertMessage("leaves the double range", () -> CatmullRom.sample(new double[][] {{big, 0}, {-big, 0}}, 2, 0.5));
+        assertMessage("the Catmull-Rom segment from points[0] to points[1] leaves the double range",
+                () -> CatmullRom.sample(new double[][] {{big, 0}, {-big, 0}}, 2, 0.5));
+        assertMessage("from points[1] to points[2] leaves the double range",
+                () -> CatmullRom.sample(new double[][] {{0, 0}, {1, 0}, {1.5 * big, 0}}, 2, 0.5)); // only the phantom overflows
     }
 
     private static void assertMessage(String expected, org.junit.jupiter.api.function.Executable call) {

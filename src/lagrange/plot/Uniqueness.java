@@ -21,10 +21,20 @@ public final class Uniqueness {
 
     /** Compares the three forms through the constraints (ts[i], ys[i]) at every one of {@code columns}. */
     Uniqueness(double[] ts, double[] ys, double[] columns) {
-        double[] recursive = new double[columns.length];
-        double[] iterative = new double[columns.length];
-        Neville.sample(Method.RECURSIVE, ts, ys, columns, recursive);
-        Neville.sample(Method.ITERATIVE, ts, ys, columns, iterative);
+        this(ts, ys, columns, sampled(Method.RECURSIVE, ts, ys, columns), sampled(Method.ITERATIVE, ts, ys, columns));
+    }
+
+    private static double[] sampled(Method method, double[] ts, double[] ys, double[] columns) {
+        double[] values = new double[columns.length];
+        Neville.sample(method, ts, ys, columns, values);
+        return values;
+    }
+
+    /**
+     * Compares given recursive and iterative samples with each other and with the weighted sum:
+     * the checks themselves, which tests feed with samples that do differ, as the two forms never do.
+     */
+    Uniqueness(double[] ts, double[] ys, double[] columns, double[] recursive, double[] iterative) {
         int differ = 0;
         double sumDifference = 0;
         double weightError = 0;

@@ -184,6 +184,23 @@ class ExplanationModelsTest {
                 check.lines().get(3));
     }
 
+    /** The checks count what differs: fed one sample off by one bit, and one far off, they say so. */
+    @Test
+    void uniquenessCountsTheSamplesThatDiffer() {
+        double[] ts = {0, 100};
+        double[] ys = {100, 300};
+        double[] columns = {0, 50, 100};
+        double[] values = {100, 200, 300};
+        double[] offByOneBit = {100, Math.nextUp(200.0), 300};
+        Uniqueness one = new Uniqueness(ts, ys, columns, values, offByOneBit);
+        assertEquals(1, one.differing());
+        assertEquals("recursive f(0,t,n-1) and iterative F[n-1] at all 3 plotted samples: 1 differs in any bit",
+                one.lines().get(1));
+        Uniqueness far = new Uniqueness(ts, ys, columns, new double[] {100, 207, 300}, new double[] {99, 207, 300});
+        assertEquals(1, far.differing(), "only the first sample differs");
+        assertEquals(7, far.largestSumDifference(), "the weighted sum is 200 at t = 50, the samples said 207");
+    }
+
     /** One constant point: the weights are 1 exactly, every form gives the constant. */
     @Test
     void uniquenessOfOnePointIsExact() {

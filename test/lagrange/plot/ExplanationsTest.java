@@ -107,6 +107,29 @@ class ExplanationsTest {
         assertEquals(250, explanations.keyIdea().g(100));
     }
 
+    /** Each model checks for itself whether it is out of date, whichever is asked first. */
+    @Test
+    void eachModelIsOutOfDateOnItsOwn() {
+        Uniqueness check = explanations.uniqueness();
+        IterationTrace iteration = explanations.iteration();
+        plot.hover(200, 0);
+        assertNotSame(iteration, explanations.iteration(), "asked first after the probe moved");
+        plot.press(100, 300);
+        plot.drag(100, 250);
+        assertNotSame(check, explanations.uniqueness(), "asked first after an edit");
+    }
+
+    @Test
+    void offHasNoProblemEvenWithoutACurve() {
+        plot.press(100, 300);
+        plot.drag(200, 300);
+        plot.release();
+        assertEquals(Explanation.OFF, explanations.shown());
+        assertEquals("", explanations.problem());
+        keys("ee");
+        assertTrue(!explanations.problem().isEmpty());
+    }
+
     @Test
     void aFileSetsTheExplanationAndOlderFilesTurnItOff() {
         List<PlotState.Constraint> three = List.of(new PlotState.Constraint(10, 500), new PlotState.Constraint(100, 300),
