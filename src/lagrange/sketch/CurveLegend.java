@@ -51,6 +51,7 @@ final class CurveLegend implements Panel {
                 yield "J-spline s = " + CurveSettings.format(settings.s()) + (name.isEmpty() ? "" : ": " + name);
             }
             case GLOBAL -> "global polynomial, chordal t";
+            case CATMULL_ROM -> "Catmull-Rom, centripetal t";
         };
     }
 

@@ -59,9 +59,11 @@ final class FunctionPlotView implements View {
             g.strokeWeight(CURVE_WEIGHT);
             polyline(g, curve);
         }
+        ExplanationOverlay.drawCurves(g, plot);
         if (pyramid.isShown()) {
             drawPyramid(g, pyramid, withPyramid);
         }
+        ExplanationOverlay.drawAtProbe(g, plot);
         drawConstraints(g);
     }
 
@@ -77,15 +79,20 @@ final class FunctionPlotView implements View {
         }
     }
 
-    /** Neville's pyramid at t*, when it is shown and there is a polynomial: all its rows beside the stage, a few below it. */
+    /** The explanation's panel ('e'), and Neville's pyramid at t* when it is shown and there is a polynomial: all its rows beside the stage, a few below it. */
     @Override
     public List<Panel> panels(boolean beside) {
-        Pyramid pyramid = plot.pyramid();
-        if (!pyramid.isShown() || !pyramid.hasPolynomial()) {
-            return List.of();
+        List<Panel> panels = new java.util.ArrayList<>();
+        Panel explanation = ExplanationOverlay.panel(plot);
+        if (explanation != null) {
+            panels.add(explanation);
         }
-        return List.of(new PyramidPanel(pyramid.atProbe(), pyramid.level(), colour(plot.method()),
-                beside ? PyramidPanel.ROWS_BESIDE : PyramidPanel.ROWS_BELOW));
+        Pyramid pyramid = plot.pyramid();
+        if (pyramid.isShown() && pyramid.hasPolynomial()) {
+            panels.add(new PyramidPanel(pyramid.atProbe(), pyramid.level(), colour(plot.method()),
+                    beside ? PyramidPanel.ROWS_BESIDE : PyramidPanel.ROWS_BELOW));
+        }
+        return panels;
     }
 
     /**
@@ -171,6 +178,9 @@ final class FunctionPlotView implements View {
                 .setString("method", plot.method().label());
         if (plot.selected() >= 0) {
             json.setInt("selected", plot.selected());
+        }
+        if (plot.explanations().shown() != lagrange.plot.Explanation.OFF) {
+            json.setString("explain", plot.explanations().shown().label());
         }
         Pyramid pyramid = plot.pyramid();
         if (pyramid.isShown()) {

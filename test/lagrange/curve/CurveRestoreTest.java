@@ -78,4 +78,18 @@ class CurveRestoreTest {
                 state(3, Optional.empty(), 100, 200, 10, 1e308));
         assertRefused("points[0] at (-1, 200) is off the window (0..599 x 0..599)", state(3, Optional.empty(), -1, 200));
     }
+
+    @Test
+    void theCatmullRomCurveIsShownAsTheFileSaysAndHiddenInOlderFiles() {
+        List<CurveState.Point> points = List.of(new CurveState.Point(100, 200), new CurveState.Point(120, 205),
+                new CurveState.Point(300, 250), new CurveState.Point(500, 200));
+        assertEquals("", curve.restore(new CurveState(points, 2, "chordal", Optional.empty(), false, true)));
+        org.junit.jupiter.api.Assertions.assertTrue(curve.settings().shows(Scheme.CATMULL_ROM));
+        double[][] clicked = {{100, 200}, {120, 205}, {300, 250}, {500, 200}};
+        org.junit.jupiter.api.Assertions.assertTrue(java.util.Arrays.deepEquals(lagrange.CatmullRom.sample(clicked, 4, 0.5),
+                curve.curves().points(Scheme.CATMULL_ROM)), "centripetal, 2^level samples an edge");
+        assertEquals("", curve.restore(state(2, Optional.empty(), 100, 200, 300, 250)));
+        org.junit.jupiter.api.Assertions.assertFalse(curve.settings().shows(Scheme.CATMULL_ROM),
+                "a file without the field: hidden");
+    }
 }

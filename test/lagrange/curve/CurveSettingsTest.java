@@ -57,17 +57,17 @@ class CurveSettingsTest {
 
     @Test
     void fromAFilesSOffTheQuartersTheKeysGoToTheNextQuarter() {
-        settings.restore(Parametrization.CHORDAL, 0.33, true, false);
+        settings.restore(Parametrization.CHORDAL, 0.33, true, false, false);
         assertEquals(0.33, settings.s(), "as the file wrote it");
         assertTrue(settings.stepS(1));
         assertEquals(0.5, settings.s(), "the next quarter above, Jarek's");
-        settings.restore(Parametrization.CHORDAL, 0.33, true, false);
+        settings.restore(Parametrization.CHORDAL, 0.33, true, false, false);
         assertTrue(settings.stepS(-1));
         assertEquals(0.25, settings.s(), "the next quarter below");
-        settings.restore(Parametrization.CHORDAL, -0.9, true, false);
+        settings.restore(Parametrization.CHORDAL, -0.9, true, false, false);
         assertTrue(settings.stepS(-1));
         assertEquals(-1, settings.s());
-        settings.restore(Parametrization.CHORDAL, 2.9, true, false);
+        settings.restore(Parametrization.CHORDAL, 2.9, true, false, false);
         assertTrue(settings.stepS(1));
         assertEquals(3, settings.s());
         assertFalse(settings.stepS(1));
