@@ -83,11 +83,6 @@ final class Constraints {
         return area;
     }
 
-    /** The height halfway down the area, which splits it into an upper and a lower half. */
-    double middleY() {
-        return (area.top() + area.bottom()) / 2;
-    }
-
     int count() {
         return count;
     }

@@ -116,21 +116,6 @@ public final class Pyramid {
         return curves.curve(j, i);
     }
 
-    /**
-     * Whether the panel goes above the middle of the area, so that it never hides the selected
-     * (or dragged) point; with none selected, on the half with fewer points.
-     */
-    public boolean panelAbove(int selected) {
-        double middle = constraints.middleY();
-        if (selected >= 0) {
-            return constraints.y(selected) > middle;
-        }
-        int above = 0;
-        for (int i = 0; i < constraints.n(); i++) {
-            above += constraints.y(i) < middle ? 1 : 0;
-        }
-        return 2 * above <= constraints.n();
-    }
 
     /** Goldman's name of the polynomial through constraints i..i+j: P2, P01, P012, P0123, P0..4. */
     public static String name(int j, int i) {

@@ -231,21 +231,6 @@ class PyramidTest {
     }
 
     @Test
-    void thePanelGoesToTheHalfTheSelectedPointLeavesFree() {
-        // none selected: the lecture's points are mostly below the middle (299.5)
-        assertTrue(pyramid.panelAbove(-1));
-        assertTrue(pyramid.panelAbove(0), "point 0 at y = 500 is below the middle");
-        assertFalse(pyramid.panelAbove(2), "point 2 at y = 200 is above it");
-        plot.press(10, 500);
-        plot.drag(10, 100);
-        assertFalse(pyramid.panelAbove(0), "the dragged point moves the panel aside");
-        plot.drag(300, 100);
-        plot.press(100, 300);
-        plot.drag(100, 100);
-        assertFalse(pyramid.panelAbove(-1), "three of five points above: the panel goes below");
-    }
-
-    @Test
     void goldmansNamesWriteShortRunsWholeAndLongRunsByTheirEnds() {
         assertEquals("P3", Pyramid.name(0, 3));
         assertEquals("P01", Pyramid.name(1, 0));
@@ -268,26 +253,6 @@ class PyramidTest {
         for (int i = 0; i < 5; i++) {
             assertTrue(Double.isNaN(pyramid.atProbe().blend(0, i)), "entry 0, " + i);
         }
-    }
-
-    @Test
-    void aPointOnTheMiddleCountsAsBelowItAndHiddenPointsDoNotCount() {
-        // the area's middle is y = 300, where points 1 and 4 stand
-        FunctionPlot even = new FunctionPlot(600, new lagrange.mode.Area(0, 100, 599, 500));
-        Pyramid its = even.pyramid();
-        assertFalse(its.panelAbove(1), "point 1 on the middle: the panel goes below");
-        assertTrue(its.panelAbove(-1), "only point 2 is above the middle");
-        even.key(',', 0, 0);
-        even.press(100, 300);
-        even.drag(100, 250);
-        even.release();
-        assertTrue(its.panelAbove(-1), "two of four above: a tie puts the panel above");
-        even.key('.', 0, 0);
-        even.press(590, 300);
-        even.drag(590, 120);
-        even.release();
-        even.key(',', 0, 0);
-        assertTrue(its.panelAbove(-1), "hidden point 4, above, does not count");
     }
 
     @Test
