@@ -119,4 +119,27 @@ class NevilleSamplePropertiesTest {
         assertEquals(Double.MAX_VALUE, out[1], 0);
         assertEquals(0, out[3], 0);
     }
+
+    /**
+     * At s = 1/2 exactly the two ends of the blend differ in the last bit (0.1 + 0.3 is
+     * 0.4, 0.7 - 0.3 is 0.39999999999999997): the midpoints take the near end's formula, as in
+     * iterative, in every order of the parameters.
+     */
+    @Example
+    void atTheMidpointOfTwoNodesTheNearEndsFormulaIsTaken() {
+        assertEquals(0.4, 0.1 + 0.5 * (0.7 - 0.1), 0);
+        assertEquals(0.39999999999999997, 0.7 - 0.5 * (0.7 - 0.1), 0);
+        double[] ts = {0, 1, 3};
+        double[] ps = {0.1, 0.7, 0.3};
+        agrees(ts, ps, new double[] {0.25, 0.5, 1.5, 2});
+        agrees(ts, ps, new double[] {2, 1.5, 0.5, 0.25});
+        agrees(new double[] {3, 1, 0}, new double[] {0.3, 0.7, 0.1}, new double[] {0.25, 0.5, 1.5, 2});
+        double[] out = new double[2];
+        Neville.sample(Method.ITERATIVE, new double[] {0, 1}, new double[] {0.1, 0.7}, new double[] {0.5, 0.25}, out);
+        assertEquals(0.4, out[0], 0);
+        Neville.sample(Method.ITERATIVE, new double[] {0, 1}, new double[] {0.1, 0.7}, new double[] {0.25, 0.5}, out);
+        assertEquals(0.4, out[1], 0);
+        Neville.sample(Method.ITERATIVE, new double[] {1, 0}, new double[] {0.7, 0.1}, new double[] {0.25, 0.5}, out);
+        assertEquals(0.39999999999999997, out[1], 0, "from node 1, the near end of nodes ordered 1, 0");
+    }
 }

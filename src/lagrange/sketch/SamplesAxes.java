@@ -33,10 +33,11 @@ final class SamplesAxes {
             g.fill(AXIS_TEXT);
             g.text(number(value), frame.left() - TICK - 2, y);
         }
-        g.textAlign(PConstants.CENTER, PConstants.TOP);
         for (int q = 0; q <= QUARTERS; q++) {
             double x = SampledFunction.A + q * (SampledFunction.B - SampledFunction.A) / QUARTERS;
             float px = (float) frame.pixelX(x);
+            // the end labels lean inwards: the first clear of the y axis's labels, the last of the stage's edge
+            g.textAlign(q == 0 ? PConstants.LEFT : q == QUARTERS ? PConstants.RIGHT : PConstants.CENTER, PConstants.TOP);
             g.stroke(FunctionSamplesView.AXIS_COLOUR);
             g.strokeWeight(1);
             g.line(px, frame.bottom(), px, frame.bottom() + TICK);

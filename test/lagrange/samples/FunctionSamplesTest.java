@@ -164,4 +164,54 @@ class FunctionSamplesTest {
         assertEquals("3.10e5", FunctionSamples.figure(310_000));
         assertEquals("0.00", FunctionSamples.figure(0));
     }
+
+    @Test
+    void figuresChangeNotationAtTheirBounds() {
+        assertEquals("0.00100", FunctionSamples.figure(1e-3));
+        assertEquals("9.99e-4", FunctionSamples.figure(9.99e-4));
+        assertEquals("1.00e5", FunctionSamples.figure(1e5));
+        assertEquals("99999", FunctionSamples.figure(99_999.4));
+        assertEquals("100", FunctionSamples.figure(100));
+        assertEquals("99.9", FunctionSamples.figure(99.94));
+        assertEquals("1.23e-15", FunctionSamples.figure(1.234e-15));
+    }
+
+    @Test
+    void anOffsetOnTheLastSampleCountsAndSamplesBeyondNDoNotExist() {
+        assertEquals("", mode.restore(new SamplesState(SampledFunction.RUNGE, NodeSet.EQUISPACED, 3, Method.ITERATIVE,
+                List.of(0.0, 0.0, 0.25))));
+        assertTrue(mode.hasOffsets());
+        assertEquals(0.25, mode.offset(2), 0);
+        assertEquals("no sample 3 of 3", org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class,
+                () -> mode.offset(3)).getMessage());
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class, () -> mode.offset(-1));
+    }
+
+    @Test
+    void aPressJustWithinTheGrabRadiusTakesTheSample() {
+        double[] sample = at(4);
+        mode.press(sample[0] + FunctionSamples.GRAB_RADIUS, sample[1]);
+        assertEquals(4, mode.held());
+        mode.release();
+        mode.press(sample[0] + FunctionSamples.GRAB_RADIUS + 0.01, sample[1]);
+        assertEquals(-1, mode.held());
+    }
+
+    @Test
+    void theLimitsThemselvesOpen() {
+        for (int n : new int[] {2, 40}) {
+            assertEquals("", mode.restore(new SamplesState(SampledFunction.ABS, NodeSet.CHEBYSHEV, n, Method.ITERATIVE,
+                    List.of())));
+            assertEquals(n, mode.n());
+        }
+        assertEquals("", mode.restore(new SamplesState(SampledFunction.ABS, NodeSet.CHEBYSHEV, 12, Method.RECURSIVE,
+                List.of())));
+        // |x| is 1 at the end node x = 1; the plot's top is 1.5, its bottom -0.5
+        assertEquals("", mode.restore(new SamplesState(SampledFunction.ABS, NodeSet.EQUISPACED, 2, Method.ITERATIVE,
+                List.of(-1.5, 0.5 + 1e-13))), "a rounding beyond the edges opens");
+        assertTrue(mode.restore(new SamplesState(SampledFunction.ABS, NodeSet.EQUISPACED, 2, Method.ITERATIVE,
+                List.of(-1.5 - 1e-9, 0.0))).startsWith("offsets[0] is"));
+        assertTrue(mode.restore(new SamplesState(SampledFunction.ABS, NodeSet.EQUISPACED, 2, Method.ITERATIVE,
+                List.of(0.0, 0.5 + 1e-9))).startsWith("offsets[1] is"));
+    }
 }
