@@ -81,7 +81,9 @@ final class Caption {
     private static void animation(Map<?, ?> file, List<String> parts) {
         addCount(parts, size(file.get("keyframes")), "keyframe");
         Object scheme = file.get("scheme");
-        addText(parts, "global".equals(scheme) ? "global polynomial" : "local".equals(scheme) ? "local cubic" : scheme, "");
+        // the window's names of the schemes (lagrange.animation.KeyframeBlend.Scheme)
+        addText(parts, "global".equals(scheme) ? "global polynomial"
+                : "local".equals(scheme) ? "local cubic" : scheme, "");
         if (file.get("time") instanceof Double time) {
             parts.add("at t = " + number(time) + " s" + (Boolean.TRUE.equals(file.get("playing")) ? ", playing" : ""));
         }

@@ -49,14 +49,14 @@ final class Explanation {
             }
             flush(out, paragraph, listTag);
             if (!itemTag.equals(listTag)) {
-                out.append(listTag.isEmpty() ? "" : "</" + listTag + ">\n").append(itemTag.isEmpty() ? "" : "<" + itemTag + ">\n");
+                out.append(listTag.isEmpty() ? "" : "</" + listTag + ">\n")
+                        .append(itemTag.isEmpty() ? "" : "<" + itemTag + ">\n");
                 listTag = itemTag;
             }
             if (!itemTag.isEmpty()) {
                 paragraph.add(itemTag.equals("ul") ? bullet.group(1) : numbered.group(1));
             } else if (heading.matches()) {
-                int level = FIRST_LEVEL - 1 + heading.group(1).length();
-                out.append("<h").append(level).append('>').append(inline(heading.group(2))).append("</h").append(level).append(">\n");
+                element(out, "h" + (FIRST_LEVEL - 1 + heading.group(1).length()), inline(heading.group(2)));
             } else if (line.startsWith(FENCE)) {
                 i = code(lines, i + 1, out);
             }
@@ -69,10 +69,13 @@ final class Explanation {
     /** Writes the gathered lines as a list item (inside a list) or a paragraph, and forgets them. */
     private static void flush(StringBuilder out, List<String> lines, String listTag) {
         if (!lines.isEmpty()) {
-            String tag = listTag.isEmpty() ? "p" : "li";
-            out.append('<').append(tag).append('>').append(inline(String.join(" ", lines))).append("</").append(tag).append(">\n");
+            element(out, listTag.isEmpty() ? "p" : "li", inline(String.join(" ", lines)));
             lines.clear();
         }
+    }
+
+    private static void element(StringBuilder out, String tag, String html) {
+        out.append('<').append(tag).append('>').append(html).append("</").append(tag).append(">\n");
     }
 
     /** The fenced lines from {@code first} to the closing fence as they are; returns the fence's index. */

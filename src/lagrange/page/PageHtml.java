@@ -36,37 +36,51 @@ final class PageHtml {
     }
 
     static String html(Content page) {
-        PageAuthor author = page.author();
-        String name = Html.escape(author.name());
-        StringBuilder out = new StringBuilder("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n")
-                .append("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n")
-                .append(GENERATOR).append('\n')
-                .append("<title>").append(Html.escape(author.title())).append(" \u2013 ").append(name).append("</title>\n")
-                .append("<style>\n").append(PageStyle.CSS).append("</style>\n</head>\n<body>\n<header>\n");
-        if (page.face() != null) {
-            out.append("<img class=\"face\" src=\"").append(ProjectPage.FACE).append("\" alt=\"The face of ").append(name)
-                    .append("\" ").append(page.face().attributes()).append(">\n");
-        }
-        out.append("<h1>").append(Html.escape(author.title())).append("</h1>\n<p class=\"name\">").append(name).append("</p>\n");
-        String email = author.email();
-        if (!email.isEmpty()) {
-            String shown = Html.escape(email);
-            out.append("<p class=\"email\">").append(ADDRESS.matcher(email).matches()
-                    ? "<a href=\"mailto:" + shown + "\">" + shown + "</a>" : shown).append("</p>\n");
-        }
-        problem(out, author.problem());
-        problem(out, page.faceProblem());
-        out.append("</header>\n<main>\n");
+        StringBuilder out = new StringBuilder();
+        head(out, page.author());
+        header(out, page);
+        out.append("<main>\n");
         pictures(out, page.snapshots());
         program(out, page.sourceFiles(), page.jar());
         out.append("<section id=\"explanation\">\n<h2>How Neville's algorithm works</h2>\n")
-                .append(page.explanation() == null
-                        ? "<p class=\"problem\">No explanation yet: write it in data/" + ProjectPage.EXPLANATION
-                                + " and write this page again.</p>\n"
-                        : Explanation.html(page.explanation()))
+                .append(page.explanation() != null ? Explanation.html(page.explanation())
+                        : "<p class=\"problem\">No explanation yet: write it in data/" + ProjectPage.EXPLANATION
+                                + " and write this page again.</p>\n")
                 .append("</section>\n</main>\n<footer>\n<p>Written by the sketch: key w in its window, or <code>")
                 .append(ProjectPage.ARGUMENT).append("</code> on its command line.</p>\n</footer>\n</body>\n</html>\n");
         return out.toString();
+    }
+
+    private static void head(StringBuilder out, PageAuthor author) {
+        out.append("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n")
+                .append("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n")
+                .append(GENERATOR).append('\n')
+                .append("<title>").append(Html.escape(author.title())).append(" \u2013 ")
+                .append(Html.escape(author.name())).append("</title>\n")
+                .append("<style>\n").append(PageStyle.CSS).append("</style>\n</head>\n<body>\n");
+    }
+
+    /** The title, the name, the face and the email, and what is wrong with author.json or pic.jpg. */
+    private static void header(StringBuilder out, Content page) {
+        PageAuthor author = page.author();
+        String name = Html.escape(author.name());
+        out.append("<header>\n");
+        if (page.face() != null) {
+            out.append("<img class=\"face\" src=\"").append(ProjectPage.FACE).append("\" alt=\"The face of ")
+                    .append(name).append("\" ").append(page.face().attributes()).append(">\n");
+        }
+        out.append("<h1>").append(Html.escape(author.title())).append("</h1>\n")
+                .append("<p class=\"name\">").append(name).append("</p>\n");
+        if (!author.email().isEmpty()) {
+            String email = Html.escape(author.email());
+            out.append("<p class=\"email\">")
+                    .append(ADDRESS.matcher(author.email()).matches()
+                            ? "<a href=\"mailto:" + email + "\">" + email + "</a>" : email)
+                    .append("</p>\n");
+        }
+        problem(out, author.problem());
+        problem(out, page.faceProblem());
+        out.append("</header>\n");
     }
 
     private static void problem(StringBuilder out, String problem) {
@@ -78,41 +92,53 @@ final class PageHtml {
     private static void pictures(StringBuilder out, List<SnapshotList.Entry> snapshots) {
         out.append("<section id=\"pictures\">\n<h2>Pictures made by the program</h2>\n");
         if (snapshots.isEmpty()) {
-            out.append("<p class=\"problem\">No snapshots yet: press p in the sketch's window, then w to write this page again.</p>\n");
+            out.append("<p class=\"problem\">No snapshots yet: press p in the sketch's window,")
+                    .append(" then w to write this page again.</p>\n");
         } else {
             out.append("<p>").append(snapshots.size()).append(snapshots.size() == 1 ? " snapshot" : " snapshots")
-                    .append(", newest first, each snapped with p in the sketch. Its JSON opens it again: press o in the window, or run <code>java -jar ")
-                    .append(ProjectPage.JAR).append(' ').append(snapshots.get(0).name()).append(".json")
-                    .append("</code> in this folder.</p>\n");
+                    .append(", newest first, each snapped with p in the sketch. The JSON beside each opens it")
+                    .append(" again in the sketch: press o in its window, or run <code>java -jar ")
+                    .append(ProjectPage.JAR).append(' ').append(snapshots.get(0).name())
+                    .append(".json</code> in this folder.</p>\n");
         }
         for (SnapshotList.Entry snapshot : snapshots) {
-            String caption = Html.escape(snapshot.caption().get(0));
-            out.append("<figure id=\"").append(snapshot.name()).append("\">\n<img src=\"").append(snapshot.picture())
-                    .append("\" alt=\"Snapshot ").append(snapshot.name()).append(": ").append(caption).append('"')
-                    .append(snapshot.size() == null ? "" : " " + snapshot.size().attributes()).append(">\n")
-                    .append("<figcaption><span class=\"snapshot-name\">").append(snapshot.name()).append("</span>: ").append(caption);
-            for (String line : snapshot.caption().subList(1, snapshot.caption().size())) {
-                out.append("<br>\n").append(Html.escape(line));
-            }
-            if (!snapshot.json().isEmpty()) {
-                out.append("<br>\n<a href=\"").append(snapshot.json()).append("\">").append(snapshot.json()).append("</a>");
-            }
-            out.append("</figcaption>\n</figure>\n");
+            figure(out, snapshot);
         }
         out.append("</section>\n");
     }
 
+    /** One snapshot: its picture, with the caption's first line as its alt text, and the whole caption. */
+    private static void figure(StringBuilder out, SnapshotList.Entry snapshot) {
+        String caption = Html.escape(snapshot.caption().get(0));
+        out.append("<figure id=\"").append(snapshot.name()).append("\">\n")
+                .append("<img src=\"").append(snapshot.picture()).append("\" alt=\"Snapshot ").append(snapshot.name())
+                .append(": ").append(caption).append('"')
+                .append(snapshot.size() == null ? "" : " " + snapshot.size().attributes()).append(">\n")
+                .append("<figcaption><span class=\"snapshot-name\">").append(snapshot.name()).append("</span>: ")
+                .append(caption);
+        for (String line : snapshot.caption().subList(1, snapshot.caption().size())) {
+            out.append("<br>\n").append(Html.escape(line));
+        }
+        if (!snapshot.json().isEmpty()) {
+            out.append("<br>\n<a href=\"").append(snapshot.json()).append("\">").append(snapshot.json()).append("</a>");
+        }
+        out.append("</figcaption>\n</figure>\n");
+    }
+
     private static void program(StringBuilder out, int sourceFiles, boolean jar) {
-        out.append("<section id=\"program\">\n<h2>The program</h2>\n<ul>\n<li>");
-        out.append(sourceFiles > 0
-                ? "The source code: <a href=\"" + ProjectPage.SOURCES + "\">" + ProjectPage.SOURCES + "</a>, the "
-                        + sourceFiles + " files of src/."
-                : "The source code was not found: write this page from the project's folder (it has src/) or from the jar.");
-        out.append("</li>\n<li>");
-        out.append(jar
-                ? "The interactive program: <a href=\"" + ProjectPage.JAR + "\">" + ProjectPage.JAR
-                        + "</a>; run it with <code>java -jar " + ProjectPage.JAR + "</code> (Java 17 or newer)."
-                : "The interactive program: put " + ProjectPage.JAR + " beside this page and write it again.");
-        out.append("</li>\n</ul>\n</section>\n");
+        String sources = ProjectPage.SOURCES;
+        String program = ProjectPage.JAR;
+        out.append("<section id=\"program\">\n<h2>The program</h2>\n<ul>\n<li>")
+                .append(sourceFiles > 0
+                        ? "The source code: <a href=\"" + sources + "\">" + sources + "</a>, the " + sourceFiles
+                                + " files of src/."
+                        : "The source code was not found: write this page from the project's folder (it has src/)"
+                                + " or from the jar.")
+                .append("</li>\n<li>")
+                .append(jar
+                        ? "The interactive program: <a href=\"" + program + "\">" + program + "</a>; run it with"
+                                + " <code>java -jar " + program + "</code> (Java 17 or newer)."
+                        : "The interactive program: put " + program + " beside this page and write it again.")
+                .append("</li>\n</ul>\n</section>\n");
     }
 }

@@ -75,7 +75,8 @@ public final class ProjectPage {
         try {
             String foreign = foreignFile(pictures, picture);
             if (!foreign.isEmpty()) {
-                return refused(pictures.getName() + "/" + foreign + " is not one the sketch wrote: move it away and write the page again");
+                return refused(pictures.getName() + "/" + foreign
+                        + " is not one the sketch wrote: move it away and write the page again");
             }
             int sourceFiles = replace(pictures, SOURCES, zip -> SourceArchive.write(sourceMarker, working, zip));
             ImageSize face = ImageSize.of(picture);
@@ -86,8 +87,7 @@ public final class ProjectPage {
             List<SnapshotList.Entry> snapshots = SnapshotList.of(pictures);
             String html = PageHtml.html(new PageHtml.Content(PageAuthor.read(data), face, faceProblem(face, picture),
                     snapshots, sourceFiles, new File(pictures, JAR).isFile(),
-                    // bytes that are no UTF-8 (a text saved in another encoding) show as U+FFFD on the page
-                    explanation.isFile() ? new String(Files.readAllBytes(explanation.toPath()), StandardCharsets.UTF_8) : null));
+                    explanation.isFile() ? lenient(explanation) : null));
             replace(pictures, PAGE, out -> {
                 out.write(html.getBytes(StandardCharsets.UTF_8));
                 return 1;
@@ -120,7 +120,7 @@ public final class ProjectPage {
 
     private static String faceProblem(ImageSize face, File picture) {
         return face != null ? ""
-                : picture.isFile() ? "data/" + PICTURE + " is not a picture"
+                : picture.isFile() ? "data/" + PICTURE + " is not a picture a browser shows (JPEG, PNG or GIF)"
                 : "no face picture: put one in data/" + PICTURE + " and write this page again";
     }
 
@@ -130,8 +130,15 @@ public final class ProjectPage {
 
     /** True when {@code page} is an index.html this class wrote (it bears {@link PageHtml#GENERATOR}). */
     private static boolean isOurPage(File page) throws IOException {
-        // decoded leniently: a page of the student's own in another encoding is simply not ours
-        return page.isFile() && new String(Files.readAllBytes(page.toPath()), StandardCharsets.UTF_8).contains(PageHtml.GENERATOR);
+        return page.isFile() && lenient(page).contains(PageHtml.GENERATOR);
+    }
+
+    /**
+     * The file's text as UTF-8, each byte that is no UTF-8 read as U+FFFD: an explanation saved
+     * in another encoding still shows, and a page of the student's own in one is simply not ours.
+     */
+    private static String lenient(File file) throws IOException {
+        return new String(Files.readAllBytes(file.toPath()), StandardCharsets.UTF_8);
     }
 
     private static boolean sameBytes(File a, File b) throws IOException {
@@ -152,7 +159,8 @@ public final class ProjectPage {
      */
     private static int replace(File folder, String name, Filling filling) throws IOException {
         // a new name of its own, made with the folder's usual permissions, which a web server reads
-        Path temporary = folder.toPath().resolve("." + name + "-" + ProcessHandle.current().pid() + "-" + System.nanoTime());
+        Path temporary = folder.toPath().resolve("." + name + "-" + ProcessHandle.current().pid() + "-"
+                + System.nanoTime());
         try {
             int written;
             try (OutputStream out = Files.newOutputStream(temporary, StandardOpenOption.CREATE_NEW)) {

@@ -77,8 +77,9 @@ final class SourceArchive {
             out.setComment(COMMENT);
             for (Path file : files) {
                 ZipEntry entry = new ZipEntry("src/" + root.relativize(file).toString().replace('\\', '/'));
-                // the files' own time would make the same sources a different zip on every build
-                entry.setTime(0);
+                // the file's own time, not the zip's: the same sources make the same zip, and unzipped
+                // they bear the times they were written at
+                entry.setLastModifiedTime(Files.getLastModifiedTime(file));
                 out.putNextEntry(entry);
                 Files.copy(file, out); // the next entry, or the end of the zip, closes this one
             }

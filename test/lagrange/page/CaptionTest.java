@@ -17,7 +17,8 @@ class CaptionTest {
     @ParameterizedTest
     @CsvSource(delimiter = '|', quoteCharacter = '`', value = {
         // the function plot: n, else the constraints; the method; the pyramid's probe and level
-        "`{\"mode\": \"function plot\", \"n\": 5, \"constraints\": [{}, {}, {}, {}, {}, {}], \"method\": \"recursive\", \"probe\": 300, \"level\": 2}`"
+        "`{\"mode\": \"function plot\", \"n\": 5, \"constraints\": [{}, {}, {}, {}, {}, {}], \"method\": \"recursive\","
+                + " \"probe\": 300, \"level\": 2}`"
                 + " | function plot, 5 points, recursive, pyramid at t* = 300, level 2",
         "`{\"mode\": \"function plot\", \"constraints\": [{}], \"method\": \"iterative\", \"probe\": 12.5}`"
                 + " | function plot, 1 point, iterative, pyramid at t* = 12.5",
@@ -26,7 +27,8 @@ class CaptionTest {
         // the curve: points, level, t-values, the J-spline when shown, the global polynomial when shown
         "`{\"mode\": \"curve by subdivision\", \"points\": [{}, {}], \"levels\": 5, \"parametrization\": \"chordal\","
                 + " \"jSpline\": {\"shown\": true, \"s\": 0.5}, \"global\": true}`"
-                + " | curve by subdivision, 2 points, level 5, chordal t-values, with the J-spline (s = 0.5), with the global polynomial",
+                + " | curve by subdivision, 2 points, level 5, chordal t-values, with the J-spline (s = 0.5),"
+                + " with the global polynomial",
         "`{\"mode\": \"curve by subdivision\", \"points\": [], \"jSpline\": {\"shown\": false, \"s\": 0.5}, \"global\": false}`"
                 + " | curve by subdivision, 0 points",
         "`{\"mode\": \"curve by subdivision\", \"jSpline\": {\"shown\": true}, \"global\": \"yes\"}`"

@@ -2,10 +2,15 @@ package lagrange.page;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.Color;
 import java.io.IOException;
+import java.awt.image.BufferedImage;
+import java.io.File;
 import java.nio.file.Files;
+import java.util.List;
+import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 
 /** A picture's size from its header; null for what is no picture. */
@@ -30,6 +35,19 @@ class ImageSizeTest {
             assertNull(ImageSize.of(folder.data.resolve("cut.jpg").toFile()), "a JPEG cut before its size");
             assertNull(ImageSize.of(folder.data.resolve("missing.jpg").toFile()));
             assertNull(ImageSize.of(folder.data.toFile()), "a folder");
+        }
+    }
+
+    @Test
+    void onlyWhatEveryBrowserShowsIsAPicture() throws IOException {
+        try (PageFolder folder = new PageFolder()) {
+            BufferedImage image = new BufferedImage(20, 10, BufferedImage.TYPE_INT_RGB);
+            for (String format : List.of("png", "gif", "bmp", "tiff")) {
+                File file = folder.data.resolve("pic." + format).toFile();
+                assertTrue(ImageIO.write(image, format, file), format);
+                ImageSize size = ImageSize.of(file);
+                assertEquals(format.equals("tiff") ? null : new ImageSize(20, 10), size, format);
+            }
         }
     }
 }

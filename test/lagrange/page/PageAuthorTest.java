@@ -20,13 +20,14 @@ class PageAuthorTest {
     @Test
     void readsTheTitleTheNameAndTheEmail() throws IOException {
         assertEquals(new PageAuthor("Projects for CS3451", "Ann LEE", "ann@example.org", ""),
-                read("{\"title\": \" Projects for CS3451 \", \"name\": \"Ann LEE\", \"email\": \"ann@example.org\", \"extra\": 1}"));
+                read("{\"title\": \" Projects for CS3451 \", \"name\": \"Ann LEE\", \"email\": \"ann@example.org\","
+                        + " \"extra\": 1}"));
     }
 
     @Test
     void theEmailIsOptionalAndTheOthersHaveTheWindowsDefaults() throws IOException {
-        assertEquals(new PageAuthor("Lagrange interpolation with Neville's algorithm", "put your name in data/author.json", "", ""),
-                read("{}"));
+        assertEquals(new PageAuthor("Lagrange interpolation with Neville's algorithm",
+                "put your name in data/author.json", "", ""), read("{}"));
         assertEquals(new PageAuthor(PageAuthor.DEFAULT_TITLE, PageAuthor.DEFAULT_NAME, "", ""), read(null), "no file");
         assertEquals(new PageAuthor(PageAuthor.DEFAULT_TITLE, "Ann", "", ""),
                 read("{\"title\": \"  \", \"name\": \"Ann\", \"email\": \"\"}"), "blank is absent");

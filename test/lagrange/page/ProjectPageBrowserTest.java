@@ -38,7 +38,8 @@ class ProjectPageBrowserTest {
      * pictures (or their failures), it writes one line per finding.
      */
     private static final String CHECK = """
-            <!DOCTYPE html><html><head><meta charset="utf-8"><style>body { margin: 0 } iframe { display: block; border: 0 }</style></head>
+            <!DOCTYPE html><html><head><meta charset="utf-8">
+            <style>body { margin: 0 } iframe { display: block; border: 0 }</style></head>
             <body><iframe id="desktop" src="pictures/index.html" width="%d" height="6000"></iframe>
             <iframe id="phone" src="pictures/index.html" width="%d" height="6000"></iframe><pre id="out"></pre>
             <script>
@@ -79,7 +80,8 @@ class ProjectPageBrowserTest {
             folder.snapshot("P002", "{\"mode\": \"curve by subdivision\", \"points\": [{}, {}, {}], \"levels\": 4,"
                     + " \"parametrization\": \"centripetal\"}", Color.MAGENTA, Color.MAGENTA, Color.GRAY, Color.GRAY);
             folder.snapshot("P003", "{\"mode\": \"animation\", \"keyframes\": [{}, {}], \"scheme\": \"local\", \"time\": 0.5,"
-                    + " \"title\": \"Practice <1> & 2\", \"lesson\": {\"page\": 3, \"pages\": 7, \"caption\": \"local control\"}}",
+                    + " \"title\": \"Practice <1> & 2\","
+                    + " \"lesson\": {\"page\": 3, \"pages\": 7, \"caption\": \"local control\"}}",
                     NEWEST);
             ProjectPage.Result result = folder.write();
             assertTrue(result.written(), result.message());
@@ -103,7 +105,8 @@ class ProjectPageBrowserTest {
             assertEquals(4, figures.size(), figures.toString());
             assertEquals("P003 P003: animation, 2 keyframes, local cubic, at t = 0.5 s\nPractice <1> & 2\n"
                     + "lesson page 3 of 7: local control\nP003.json", figures.get(0));
-            assertTrue(figures.get(1).startsWith("P002 P002: curve by subdivision, 3 points, level 4, centripetal t-values"), figures.get(1));
+            assertTrue(figures.get(1).startsWith("P002 P002: curve by subdivision, 3 points, level 4, centripetal t-values"),
+                    figures.get(1));
             assertTrue(figures.get(2).startsWith("P001 P001: P001.json could not be read ("), figures.get(2));
             assertTrue(figures.get(3).startsWith("P000 P000: function plot, 5 points, recursive, pyramid at t* = 300, level 2"),
                     figures.get(3));
@@ -146,8 +149,13 @@ class ProjectPageBrowserTest {
             String[] keyAndValue = line.split(" ", 2);
             String value = URLDecoder.decode(keyAndValue[1], StandardCharsets.UTF_8);
             List<String> row = new ArrayList<>(List.of(keyAndValue[0]));
-            row.addAll(keyAndValue[0].equals("img") ? List.of(value.split(" ", 10))
-                    : keyAndValue[0].equals("figure") || keyAndValue[0].equals("phoneImg") ? List.of(value.split(" ", 2)) : List.of(value));
+            // an image's nine words and its alt text; a figure's id and caption; an image's src and right edge
+            int words = switch (keyAndValue[0]) {
+                case "img" -> 10;
+                case "figure", "phoneImg" -> 2;
+                default -> 1;
+            };
+            row.addAll(List.of(value.split(" ", words)));
             found.add(row.toArray(String[]::new));
         }
         return found;

@@ -31,11 +31,13 @@ class ProjectPageTest {
             assertEquals("wrote pictures/index.html with 0 snapshots: open it in a browser", result.message());
             String html = folder.html();
             assertTrue(html.startsWith("<!DOCTYPE html>\n<html lang=\"en\">"), html);
-            assertTrue(html.contains("<title>Projects for CS3451 Fall 2011 \u2013 &lt;b&gt;Eve &amp; &quot;Mallory&quot;&lt;/b&gt;</title>"), html);
+            String escaped = "&lt;b&gt;Eve &amp; &quot;Mallory&quot;&lt;/b&gt;";
+            assertTrue(html.contains("<title>Projects for CS3451 Fall 2011 \u2013 " + escaped + "</title>"), html);
             assertTrue(html.contains("<h1>Projects for CS3451 Fall 2011</h1>"), html);
-            assertTrue(html.contains("<p class=\"name\">&lt;b&gt;Eve &amp; &quot;Mallory&quot;&lt;/b&gt;</p>"), html);
+            assertTrue(html.contains("<p class=\"name\">" + escaped + "</p>"), html);
             assertFalse(html.contains(PageFolder.HOSTILE_NAME), "never as markup");
-            assertTrue(html.contains("<p class=\"email\"><a href=\"mailto:" + PageFolder.EMAIL + "\">" + PageFolder.EMAIL + "</a></p>"), html);
+            assertTrue(html.contains("<p class=\"email\"><a href=\"mailto:" + PageFolder.EMAIL + "\">" + PageFolder.EMAIL
+                    + "</a></p>"), html);
             assertFalse(html.contains("<script"), "no script");
             assertTrue(html.contains("No snapshots yet"), html);
         }
@@ -137,7 +139,9 @@ class ProjectPageTest {
             assertTrue(html.contains("No explanation yet: write it in data/explanation.md"), html);
             Files.writeString(folder.data.resolve("pic.jpg"), "not a picture");
             folder.write();
-            assertTrue(folder.html().contains("<p class=\"problem\">data/pic.jpg is not a picture</p>"), folder.html());
+            assertTrue(folder.html().contains("<p class=\"problem\">data/pic.jpg is not a picture a browser shows"
+                    + " (JPEG, PNG or GIF)</p>"),
+                    folder.html());
             assertFalse(Files.exists(folder.pictures.resolve("face.jpg")));
         }
     }
@@ -264,7 +268,8 @@ class ProjectPageTest {
         Path unwritable = Path.of("/proc/self");
         Assumptions.assumeTrue(Files.isDirectory(unwritable), "no /proc here");
         try (PageFolder folder = PageFolder.withAuthor()) {
-            ProjectPage.Result result = ProjectPage.write(folder.data.toFile(), unwritable.toFile(), null, folder.working.toFile());
+            ProjectPage.Result result = ProjectPage.write(folder.data.toFile(), unwritable.toFile(), null,
+                    folder.working.toFile());
             assertFalse(result.written());
             assertTrue(result.message().startsWith("cannot write the page: a file in /proc/self could not be written or read ("),
                     result.message());

@@ -71,7 +71,8 @@ class SnapshotListTest {
             assertEquals(List.of("P002.json could not be read (not JSON at character 9: the text ends too soon),"
                     + " so what it shows is unknown"), entries.get(1).caption());
             assertEquals(new SnapshotList.Entry("P001", "P001.jpg", "",
-                    List.of("no P001.json beside this picture, so what it shows is unknown"), new ImageSize(300, 200)), entries.get(2));
+                    List.of("no P001.json beside this picture, so what it shows is unknown"), new ImageSize(300, 200)),
+                    entries.get(2));
         }
     }
 

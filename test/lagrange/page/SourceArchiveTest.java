@@ -16,6 +16,7 @@ import java.nio.file.FileSystem;
 import java.nio.file.FileSystems;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.attribute.FileTime;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
@@ -55,15 +56,18 @@ class SourceArchiveTest {
     @Test
     void zipsTheProjectsSrcInPathOrder() throws IOException {
         try (PageFolder folder = new PageFolder()) {
+            FileTime written = FileTime.fromMillis(1_577_836_800_000L); // 2020-01-01 00:00 UTC
+            Files.setLastModifiedTime(folder.working.resolve("src/lagrange/Neville.java"), written);
             ByteArrayOutputStream zip = new ByteArrayOutputStream();
             assertEquals(2, SourceArchive.write(null, folder.working.toFile(), zip));
-            assertEquals(List.of("src/lagrange/Neville.java: class Neville {}", "src/lagrange/page/ProjectPage.java: class ProjectPage {}"),
+            assertEquals(List.of("src/lagrange/Neville.java: class Neville {}",
+                    "src/lagrange/page/ProjectPage.java: class ProjectPage {}"),
                     entries(zip.toByteArray()));
             ByteArrayOutputStream again = new ByteArrayOutputStream();
             SourceArchive.write(folder.working.toUri().toURL(), folder.working.toFile(), again);
             assertArrayEquals(zip.toByteArray(), again.toByteArray(), "the same sources, the same zip; a file URL is no jar");
             try (ZipInputStream in = new ZipInputStream(new ByteArrayInputStream(zip.toByteArray()))) {
-                assertEquals(0, in.getNextEntry().getTime(), "no file's time, so a later build zips the same bytes");
+                assertEquals(written, in.getNextEntry().getLastModifiedTime(), "the file's own time");
             }
         }
     }
@@ -101,7 +105,8 @@ class SourceArchiveTest {
     @Test
     void aLocationThatIsNoUriIsSaid() throws IOException {
         URL marker = new URL("jar:file:/a folder/x.jar!" + SourceArchive.MARKER);
-        IOException e = assertThrows(IOException.class, () -> SourceArchive.write(marker, new java.io.File("."), OutputStream.nullOutputStream()));
+        IOException e = assertThrows(IOException.class,
+                () -> SourceArchive.write(marker, new java.io.File("."), OutputStream.nullOutputStream()));
         assertEquals("the program's own location cannot be read: " + marker, e.getMessage());
     }
 

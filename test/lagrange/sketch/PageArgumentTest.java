@@ -40,7 +40,8 @@ class PageArgumentTest {
         Path folder = Files.createTempDirectory("lagrange-page-argument-");
         try {
             Path data = Files.createDirectories(folder.resolve("data"));
-            Files.copy(Path.of("data", Header.PICTURE_FILE), data.resolve(Header.PICTURE_FILE), StandardCopyOption.REPLACE_EXISTING);
+            Files.copy(Path.of("data", Header.PICTURE_FILE), data.resolve(Header.PICTURE_FILE),
+                    StandardCopyOption.REPLACE_EXISTING);
             Files.writeString(data.resolve(Header.AUTHOR_FILE), "{\"name\": \"Argument Test\", \"email\": \"a@example.org\"}");
             Path pictures = Files.createDirectories(folder.resolve("pictures"));
             Files.writeString(pictures.resolve("P004.json"), "{\"mode\": \"function plot\", \"n\": 3}");
@@ -49,13 +50,15 @@ class PageArgumentTest {
             Run run = sketch(folder, ProjectPage.ARGUMENT);
             assertEquals(new Run(0, "wrote pictures/index.html with 1 snapshot: open it in a browser\n", ""), run);
             String page = Files.readString(pictures.resolve("index.html"), StandardCharsets.UTF_8);
-            assertTrue(page.contains("Argument Test") && page.contains("a@example.org") && page.contains("function plot, 3 points"), page);
+            assertTrue(page.contains("Argument Test") && page.contains("a@example.org")
+                    && page.contains("function plot, 3 points"), page);
 
             Files.writeString(pictures.resolve("index.html"), "the student's own page");
             Run refused = sketch(folder, ProjectPage.ARGUMENT);
             assertEquals(1, refused.status());
             assertEquals("", refused.out());
-            assertTrue(refused.err().startsWith("cannot write the page: pictures/index.html is not one the sketch wrote"), refused.err());
+            assertTrue(refused.err().startsWith("cannot write the page: pictures/index.html is not one the sketch wrote"),
+                    refused.err());
         } finally {
             try (Stream<Path> files = Files.walk(folder)) {
                 for (Path p : files.sorted(Comparator.reverseOrder()).toList()) {
