@@ -115,7 +115,7 @@ public final class FunctionPlot implements Mode {
     @Override
     public String help() {
         return "drag: move a point   0-9: select   r / i: recursive / iterative   , / .: fewer / more points\n"
-                + "v: pyramid   t: hold t*   LEFT / RIGHT: t*   UP / DOWN: level   e: explain   (. adds at the mouse)";
+                + "v: pyramid   t: hold t*   LEFT / RIGHT: t*   UP / DOWN: level   e: explain   (. at the mouse)";
     }
 
     @Override

@@ -77,8 +77,10 @@ class DataFilesTest {
         assertEquals(List.of(own.resolve("1-shared.json").toFile(), own.resolve("2-mine.json").toFile()),
                 DataFiles.jsonFiles(data, "examples", null));
         assertEquals(List.of(), DataFiles.jsonFiles(folder.resolve("none").toFile(), "examples", null));
-        assertEquals(7, DataFiles.jsonFiles(folder.resolve("none").toFile(), "examples").size(),
+        File[] shipped = new File("data", "examples").listFiles((dir, name) -> name.endsWith(".json"));
+        assertEquals(shipped.length, DataFiles.jsonFiles(folder.resolve("none").toFile(), "examples").size(),
                 "an empty folder still has the lecture's examples");
+        assertTrue(shipped.length >= 7);
     }
 
     @Test

@@ -32,7 +32,8 @@ class FilesPropertiesTest {
     private static final List<String> BOUNDS = List.of("bytes", "nests deeper", "text longer", "items",
             "number or word", "not valid JSON", "UTF", "not text", "JSON object");
     /** Fields the sketch derives or does not read back: the snapshot need not repeat them. */
-    private static final Set<String> NOT_READ = Set.of("title", "tableau", "weights", "format");
+    private static final Set<String> NOT_READ = Set.of("title", "tableau", "weights", "format", "maxError", "lebesgue",
+            "view");
     private static final Object REMOVE = new Object();
 
     /** The valid files: every example, and each mode's snapshot in a fresh window. */

@@ -36,7 +36,11 @@ class OpenWindowTest {
 
             window.key("Tab"); // elsewhere first: 'o' must bring the plot back
             // data/ here holds no examples/: 'o' opens the built-in ones (file by file), then the snapshot
-            for (int i = 0; i < 8; i++) {
+            long examples;
+            try (var listing = java.nio.file.Files.list(Path.of("data", "examples"))) {
+                examples = listing.filter(f -> f.toString().endsWith(".json")).count();
+            }
+            for (int i = 0; i < examples + 1; i++) {
                 window.key("o");
             }
             window.key("x");
