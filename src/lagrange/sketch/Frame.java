@@ -24,8 +24,15 @@ final class Frame {
         this.fonts = fonts;
     }
 
-    /** What one frame shows: the view of mode {@code index} of {@code modes}, the messages and the lesson's panels. */
-    record Content(View view, int index, int modes, String messages, List<Panel> lesson) {
+    /**
+     * What one frame shows: the view of mode {@code index} of {@code modes}, the messages, and in
+     * a lesson its panels and its header line ("" when none).
+     */
+    record Content(View view, int index, int modes, String messages, List<Panel> lesson, String lessonLine) {
+
+        Content(View view, int index, int modes, String messages, List<Panel> lesson) {
+            this(view, index, modes, messages, lesson, "");
+        }
     }
 
     /** The panels of the column, top to bottom. */
@@ -63,7 +70,8 @@ final class Frame {
         g.clip(0, 0, Layout.STAGE, Layout.STAGE);
         content.view().draw(g);
         boolean inStage = !layout.wide() || stageMessage(g, content);
-        header.draw(g, content.index(), content.modes(), content.view(), inStage ? content.messages() : "");
+        header.draw(g, content.index(), content.modes(), content.view(), inStage ? content.messages() : "",
+                content.lessonLine());
         g.noClip();
         g.popMatrix();
         Column.draw(g, layout, panels(g, content, layout.wide()));

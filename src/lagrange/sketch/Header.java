@@ -77,6 +77,11 @@ final class Header {
      * sketch's own, such as a snap's result; "" for none) in the band above the help.
      */
     void draw(PGraphics g, int index, int modes, View view, String messages) {
+        draw(g, index, modes, view, messages, "");
+    }
+
+    /** As above; a lesson's {@code lessonLine} ("page 5 of 19: ...") stands in the mode's line when not "". */
+    void draw(PGraphics g, int index, int modes, View view, String messages, String lessonLine) {
         Mode mode = view.mode();
         g.noStroke();
         g.fill(255, BAND_ALPHA);
@@ -92,7 +97,8 @@ final class Header {
         g.text(TextFit.shorten(g, broken ? author.authorProblem : author.name, lineWidth(g, 1)), MARGIN,
                 TOP_BASELINES[1]);
         g.fill(0);
-        g.text(TextFit.shorten(g, modeLine(index, modes, mode.name()), lineWidth(g, 2)), MARGIN, TOP_BASELINES[2]);
+        String line = lessonLine.isEmpty() ? modeLine(index, modes, mode.name()) : lessonLine;
+        g.text(TextFit.shorten(g, line, lineWidth(g, 2)), MARGIN, TOP_BASELINES[2]);
         g.fill(view.statusColour());
         int first = TOP_BASELINES.length - STATUS_LINES;
         List<String> status = TextFit.wrap(g, view.status(), STATUS_LINES, lineWidth(g, first), lineWidth(g, first + 1),

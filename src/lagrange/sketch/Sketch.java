@@ -4,6 +4,7 @@ import java.io.File;
 import java.util.List;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.files.DataFiles;
+import lagrange.lesson.Lesson;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
 import lagrange.mode.Notice;
@@ -12,6 +13,7 @@ import lagrange.plot.FunctionPlot;
 import lagrange.window.Arguments;
 import lagrange.window.Layout;
 import processing.core.PApplet;
+import processing.data.JSONObject;
 
 /**
  * The window: it hands each event to the current mode's model as plain numbers in stage units,
@@ -41,6 +43,9 @@ public class Sketch extends PApplet {
     private String opening = "";
     private Arguments arguments;
     private Frame frame;
+    private Presenter presenter;
+    /** Where the data/ folder is, for the lecture's lesson. */
+    private File data;
     /** Where the stage lies: computed each frame, but kept while a button is held, so nothing moves under it. */
     private Layout layout = Layout.of(SIZE, SIZE, 0);
 
@@ -76,7 +81,7 @@ public class Sketch extends PApplet {
     @Override
     public void setup() {
         Fonts fonts = new Fonts();
-        File data = DataFiles.folder(sketchFile(""));
+        data = DataFiles.folder(sketchFile(""));
         header = new Header(data, this, fonts);
         surface.setTitle(header.title());
         surface.setResizable(true);
@@ -101,7 +106,41 @@ public class Sketch extends PApplet {
                 new FunctionSamplesView(new lagrange.samples.FunctionSamples(points), fonts));
         // the one argument after the class name: a snapshot's or an example's JSON to open
         opener = new Opener(new File(data, "examples"), sketchFile("pictures"), views);
+        presenter = new Presenter(fonts);
         arguments.file().ifPresent(file -> show(opener.open(new File(file))));
+        arguments.lesson().ifPresent(this::startLesson);
+    }
+
+    /** Starts the lesson in {@code folder}: the lecture's (data/lesson/, file by file) or another folder. */
+    private void startLesson(String folder) {
+        List<File> pages = folder.equals(Arguments.LECTURE_LESSON)
+                ? DataFiles.jsonFiles(data, Arguments.LECTURE_LESSON) : Lesson.pagesIn(new File(folder));
+        showPage(presenter.start(pages, folder, opener));
+    }
+
+    /** Goes to a lesson page's mode; its message only when it says something beyond the page's own line. */
+    private void showPage(Opener.Opened opened) {
+        show(opened.message().startsWith("opened ") ? new Opener.Opened(opened.view(), "") : opened);
+    }
+
+    /** The lesson's keys while one is on: true when the key was one of them. */
+    private boolean lessonKey() {
+        if (!presenter.isOn()) {
+            return false;
+        }
+        int direction = key == CODED ? (keyCode == java.awt.event.KeyEvent.VK_PAGE_DOWN ? 1
+                : keyCode == java.awt.event.KeyEvent.VK_PAGE_UP ? -1 : 0)
+                : key == 'n' || key == 'N' ? 1 : key == 'b' || key == 'B' ? -1 : 0;
+        if (direction != 0) {
+            mode().release();
+            showPage(presenter.step(direction, opener));
+            return true;
+        }
+        if (key == ENTER || key == RETURN) {
+            presenter.toggleReveal();
+            return true;
+        }
+        return false;
     }
 
     /** Says what opening a file did, and goes to its mode if it opened. */
@@ -126,14 +165,23 @@ public class Sketch extends PApplet {
         View view = views.get(current);
         String shown = notice.textAt(now).isEmpty() ? opening : notice.textAt(now);
         Frame.Content content = new Frame.Content(view, current, views.size(),
-                Header.messages(mode().message(), snapRequested ? "" : shown), List.of());
+                Header.messages(mode().message(), snapRequested ? "" : shown),
+                presenter.isOn() ? List.of(presenter.panel(mode())) : List.of(),
+                presenter.isOn() ? presenter.line() : "");
         if (!mousePressed || layout.width() != width || layout.height() != height) {
             layout = frame.layout(g, content);
         }
         frame.draw(g, layout, content);
         if (snapRequested) {
             snapRequested = false;
-            notice = new Notice(snapshots.snap(g, view.snapshot(), layout, pixelDensity), now);
+            JSONObject data = view.snapshot();
+            if (presenter.isOn()) { // so that snapping every page gives a printable set
+                data.setJSONObject("lesson", presenter.json());
+                if (!presenter.title().isEmpty()) {
+                    data.setString("title", presenter.title());
+                }
+            }
+            notice = new Notice(snapshots.snap(g, data, layout, pixelDensity), now);
         }
     }
 
@@ -168,7 +216,16 @@ public class Sketch extends PApplet {
     public void keyPressed() {
         notice = Notice.NONE;
         opening = "";
-        if (key == TAB) {
+        if (lessonKey()) {
+            return;
+        }
+        if (key == 'l' || key == 'L') {
+            if (presenter.isOn()) {
+                presenter.leave();
+            } else {
+                startLesson(arguments.lesson().orElse(Arguments.LECTURE_LESSON));
+            }
+        } else if (key == TAB) {
             mode().release(); // a drag goes on in no mode but the one it began in
             current = (current + 1) % views.size();
         } else if (key == 'p' || key == 'P') {

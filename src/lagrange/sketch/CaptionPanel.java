@@ -1,0 +1,62 @@
+package lagrange.sketch;
+
+import java.util.List;
+import processing.core.PConstants;
+import processing.core.PGraphics;
+
+/**
+ * A lesson page's caption in the column: its title, what to see and what to try, and its answer
+ * once revealed (or the key that reveals it).
+ */
+final class CaptionPanel implements Panel {
+
+    static final int MOST_LINES = 12;
+    static final int ANSWER_COLOUR = 0xFF1040A0;
+    static final int HINT_COLOUR = 0xFF707070;
+    private static final float LINE = 18;
+    private static final float MARGIN = 6;
+
+    private final String title;
+    private final String caption;
+    private final String reveal;
+    private final boolean revealed;
+    private final Fonts fonts;
+
+    CaptionPanel(String title, String caption, String reveal, boolean revealed, Fonts fonts) {
+        this.title = title;
+        this.caption = caption;
+        this.reveal = reveal;
+        this.revealed = revealed;
+        this.fonts = fonts;
+    }
+
+    private List<String> lines(PGraphics g, String text, float width) {
+        g.textFont(fonts.text);
+        return text.isEmpty() ? List.of() : TextFit.wrap(g, text, MOST_LINES, width - 2 * MARGIN);
+    }
+
+    @Override
+    public float height(PGraphics g, float width) {
+        int lines = 1 + lines(g, caption, width).size() + lines(g, reveal, width).size();
+        return MARGIN + lines * LINE + (reveal.isEmpty() ? 0 : LINE / 2) + MARGIN;
+    }
+
+    @Override
+    public void draw(PGraphics g, float left, float top, float width) {
+        g.textAlign(PConstants.LEFT, PConstants.BASELINE);
+        g.textFont(fonts.heading);
+        g.fill(0);
+        float y = top + MARGIN + LINE - 4;
+        g.text(TextFit.shorten(g, title, width - 2 * MARGIN), left + MARGIN, y);
+        for (String line : lines(g, caption, width)) {
+            y += LINE;
+            g.text(line, left + MARGIN, y);
+        }
+        y += LINE / 2;
+        g.fill(revealed ? ANSWER_COLOUR : HINT_COLOUR);
+        for (String line : lines(g, reveal, width)) {
+            y += LINE;
+            g.text(line, left + MARGIN, y);
+        }
+    }
+}
