@@ -35,19 +35,27 @@ final class CaptionPanel implements Panel {
         return text.isEmpty() ? List.of() : TextFit.wrap(g, text, MOST_LINES, width - 2 * MARGIN);
     }
 
+    /** The title in the heading's face, on at most two lines. */
+    private List<String> titleLines(PGraphics g, float width) {
+        g.textFont(fonts.heading);
+        return TextFit.wrap(g, title, 2, width - 2 * MARGIN);
+    }
+
     @Override
     public float height(PGraphics g, float width) {
-        int lines = 1 + lines(g, caption, width).size() + lines(g, reveal, width).size();
+        int lines = titleLines(g, width).size() + lines(g, caption, width).size() + lines(g, reveal, width).size();
         return MARGIN + lines * LINE + (reveal.isEmpty() ? 0 : LINE / 2) + MARGIN;
     }
 
     @Override
     public void draw(PGraphics g, float left, float top, float width) {
         g.textAlign(PConstants.LEFT, PConstants.BASELINE);
-        g.textFont(fonts.heading);
         g.fill(0);
-        float y = top + MARGIN + LINE - 4;
-        g.text(TextFit.shorten(g, title, width - 2 * MARGIN), left + MARGIN, y);
+        float y = top + MARGIN - 4;
+        for (String line : titleLines(g, width)) {
+            y += LINE;
+            g.text(line, left + MARGIN, y);
+        }
         for (String line : lines(g, caption, width)) {
             y += LINE;
             g.text(line, left + MARGIN, y);

@@ -24,7 +24,7 @@ final class Header {
     static final int PICTURE_HEIGHT = 76;
     static final int PICTURE_TOP = 6;
     /** The keys that do the same in every mode, on a line of their own. */
-    static final String COMMON_KEYS = "p: snap   o: open   TAB: mode   ESC: quit";
+    static final String COMMON_KEYS = "p: snap  o: open  w: page  l: lesson";
     static final int MESSAGE_COLOUR = 0xFFB00020;
     static final int MARGIN = 10;
     /** Baselines of the top lines: title, name, mode, and the status's three lines. */
@@ -119,7 +119,7 @@ final class Header {
 
     /** Which mode is on, and the keys every mode shares. */
     static String modeLine(int index, int modes, String name) {
-        return "mode " + (index + 1) + " of " + modes + ": " + name + "    " + COMMON_KEYS;
+        return "mode " + (index + 1) + " of " + modes + " (TAB): " + name + "   " + COMMON_KEYS;
     }
 
     /** The room of top line {@code line}: up to the picture while beside it, else the whole width. */

@@ -21,7 +21,7 @@ import processing.data.JSONObject;
 final class Presenter {
 
     /** The keys the header names while a lesson is on. */
-    static final String KEYS = "PAGE DOWN / n: next   PAGE UP / b: back   ENTER: answer   l: leave";
+    static final String KEYS = "n / b: next / back   ENTER: answer   l: leave";
 
     private final Fonts fonts;
     private Lesson lesson;

@@ -152,8 +152,17 @@ class HeaderLayoutTest {
     }
 
     @Test
-    void theModeLineSaysTheKeysEveryModeShares() {
+    void theModeLineSaysTheKeysEveryModeSharesAndFitsBesideThePicture() {
         assertTrue(Header.modeLine(2, 3, "animation").equals(
-                "mode 3 of 3: animation    p: snap   o: open   TAB: mode   ESC: quit"), Header.modeLine(2, 3, "animation"));
+                "mode 3 of 3 (TAB): animation   p: snap  o: open  w: page  l: lesson"),
+                Header.modeLine(2, 3, "animation"));
+        PGraphics g = Offscreen.canvas();
+        g.beginDraw();
+        g.textFont(Offscreen.FONTS.text);
+        for (String name : new String[] {"function plot", "curve by subdivision", "animation", "function samples"}) {
+            float width = g.textWidth(Header.modeLine(3, 4, name));
+            assertTrue(width <= Header.pictureLeft(Sketch.SIZE) - 2 * Header.MARGIN, name + ": " + width);
+        }
+        g.endDraw();
     }
 }
