@@ -62,6 +62,31 @@ class CurveRestoreTest {
     }
 
     @Test
+    void theEdgeLevelsOpenAndTheCurveIsRefinedToTheFilesLevel() {
+        curve.press(400, 400);
+        curve.release();
+        assertEquals("", curve.restore(state(0, Optional.empty(), 100, 200, 300, 250)));
+        assertEquals(2, curve.size(), "the file's points replace the curve's");
+        assertEquals(2, curve.refined().length, "level 0: the points themselves");
+        assertEquals("", curve.restore(state(8, Optional.empty(), 100, 200, 300, 250)));
+        assertEquals(8, curve.levels());
+        assertEquals(257, curve.refined().length, "(2 - 1) 2^8 + 1 points");
+    }
+
+    @Test
+    void theSchemesShownAreTheFiles() {
+        assertEquals("", curve.restore(new CurveState(List.of(new CurveState.Point(100, 200)), 3, "uniform",
+                s(1.5), true)));
+        assertEquals(true, curve.settings().shows(Scheme.J_SPLINE));
+        assertEquals(true, curve.settings().shows(Scheme.GLOBAL));
+        assertEquals(1.5, curve.settings().s());
+        assertEquals("", curve.restore(new CurveState(List.of(new CurveState.Point(100, 200)), 3, "chordal",
+                Optional.of(new CurveState.JSpline(false, 0.5)), false)));
+        assertEquals(false, curve.settings().shows(Scheme.J_SPLINE));
+        assertEquals(false, curve.settings().shows(Scheme.GLOBAL));
+    }
+
+    @Test
     void aPointInsideTheWindowOpensMovedIntoTheAreaAndSaysSo() {
         assertEquals("", curve.restore(state(3, Optional.empty(), 20, 100, 300, 250)));
         assertEquals(20, curve.x(0));

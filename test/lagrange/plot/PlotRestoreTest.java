@@ -79,6 +79,39 @@ class PlotRestoreTest {
     }
 
     @Test
+    void aSelectionOrACountThePlotCannotHoldIsRefused() {
+        assertRefused("selected is 2: it must be a point in use, 0 to 1, or none",
+                new PlotState(List.of(new PlotState.Constraint(100, 200), new PlotState.Constraint(200, 300),
+                        new PlotState.Constraint(300, 300)), 2, 2, Method.ITERATIVE, Optional.empty()));
+        assertRefused("selected is -2: it must be a point in use, 0 to 1, or none",
+                new PlotState(List.of(new PlotState.Constraint(100, 200), new PlotState.Constraint(200, 300)), 2, -2,
+                        Method.ITERATIVE, Optional.empty()));
+        assertEquals("", plot.restore(new PlotState(List.of(new PlotState.Constraint(100, 200),
+                new PlotState.Constraint(200, 300)), 2, 1, Method.ITERATIVE, Optional.empty())));
+        assertEquals(1, plot.selected());
+        assertRefused("constraints: a plot has 1 to 10 points (keys 0-9), not 0", state(1, Optional.empty()));
+        double[] eleven = new double[22];
+        for (int i = 0; i < 11; i++) {
+            eleven[2 * i] = 20 + 50 * i;
+            eleven[2 * i + 1] = 300;
+        }
+        assertRefused("constraints: a plot has 1 to 10 points (keys 0-9), not 11", state(1, Optional.empty(), eleven));
+        assertEquals("", plot.restore(state(10, Optional.empty(), java.util.Arrays.copyOf(eleven, 20))));
+        assertEquals(10, plot.count());
+        assertEquals("", plot.restore(state(1, Optional.empty(), 300, 300)));
+        assertEquals(1, plot.count());
+    }
+
+    @Test
+    void openingEndsTheDragThatWasHeld() {
+        plot.press(10, 500);
+        assertEquals("", plot.restore(state(2, Optional.empty(), 100, 200, 200, 300)));
+        plot.drag(400, 400);
+        assertEquals(100, plot.t(0), "the drag moves nothing of the opened plot");
+        assertEquals(200, plot.y(0));
+    }
+
+    @Test
     void aBadNIsSaidBeforeThePyramid() {
         assertRefused("n is 4: it must be 1 to 3, the number of constraints",
                 state(4, pyramid(5000, 9), 100, 200, 200, 300, 400, 250));
