@@ -125,6 +125,14 @@ class AnimationRestoreTest {
     }
 
     @Test
+    void theLargestAndSmallestRadiiOpen() {
+        assertEquals("", animation.restore(state(Scheme.LOCAL, 0, false, -1, k(0, 100, 200).withRadius(86.5),
+                k(1, 300, 300).withRadius(5))));
+        assertEquals(86.5, animation.keyframes().get(0).radius());
+        assertEquals(5, animation.keyframes().get(1).radius());
+    }
+
+    @Test
     void tenKeyframesAreAllowed() {
         List<Keyframe> ten = new ArrayList<>();
         for (int i = 0; i < 10; i++) {
