@@ -41,22 +41,26 @@ final class SampleRounds {
      */
     static void sample(double[] ts, double[] ps, double[] at, double[] out) {
         int n = ps.length;
-        double[][] rows = rows(n, Math.min(BLOCK, at.length));
+        double[][] rows = rows(n + 1, Math.min(BLOCK, at.length));
+        // the block's parameters in a row of their own: the JIT vectorises loops whose arrays
+        // share one index, not at[base + k] beside row[k]
+        double[] parameters = rows[n];
         for (int base = 0; base < at.length; base += BLOCK) {
             int length = Math.min(BLOCK, at.length - base);
+            System.arraycopy(at, base, parameters, 0, length);
             for (int i = 0; i < n; i++) {
                 java.util.Arrays.fill(rows[i], 0, length, ps[i]);
             }
-            boolean ascending = ascending(at, base, length);
+            boolean ascending = ascending(parameters, length);
             for (int j = 1; j < n; j++) {
                 for (int i = n - 1; i >= j; i--) {
-                    round(rows[i - 1], rows[i], at, base, length, ts[i - j], ts[i], ascending);
+                    round(rows[i - 1], rows[i], parameters, length, ts[i - j], ts[i], ascending);
                 }
             }
             double[] apexes = rows[n - 1];
             for (int k = 0; k < length; k++) {
                 // an infinity or NaN on the way stays to the apex: the doubles could not answer
-                out[base + k] = Double.isFinite(apexes[k]) ? apexes[k] : ScaledTableau.value(ts, ps, at[base + k]);
+                out[base + k] = Double.isFinite(apexes[k]) ? apexes[k] : ScaledTableau.value(ts, ps, parameters[k]);
             }
         }
     }
@@ -72,8 +76,8 @@ final class SampleRounds {
         return rows;
     }
 
-    private static boolean ascending(double[] at, int base, int length) {
-        for (int k = base + 1; k < base + length; k++) {
+    private static boolean ascending(double[] at, int length) {
+        for (int k = 1; k < length; k++) {
             if (!(at[k - 1] <= at[k])) {
                 return false;
             }
@@ -82,37 +86,37 @@ final class SampleRounds {
     }
 
     /** One blend of every sample: row[k] from below[k] and row[k], with the nodes tLow and tHigh. */
-    private static void round(double[] below, double[] row, double[] at, int base, int length,
+    private static void round(double[] below, double[] row, double[] at, int length,
                               double tLow, double tHigh, boolean ascending) {
         double span = tHigh - tLow;
         if (!ascending) {
             for (int k = 0; k < length; k++) {
                 double a = below[k];
                 double b = row[k];
-                double s = (at[base + k] - tLow) / span;
+                double s = (at[k] - tLow) / span;
                 row[k] = s <= HALF ? a + s * (b - a) : b - (1 - s) * (b - a);
             }
             return;
         }
         // with ascending t the weight ascends when span > 0 and descends when span < 0
         boolean nearFirst = span > 0;
-        int split = split(at, base, length, tLow, span, nearFirst);
+        int split = split(at, length, tLow, span, nearFirst);
         if (nearFirst) {
-            fromNear(below, row, at, base, 0, split, tLow, span);
-            fromFar(below, row, at, base, split, length, tLow, span);
+            fromNear(below, row, at, 0, split, tLow, span);
+            fromFar(below, row, at, split, length, tLow, span);
         } else {
-            fromFar(below, row, at, base, 0, split, tLow, span);
-            fromNear(below, row, at, base, split, length, tLow, span);
+            fromFar(below, row, at, 0, split, tLow, span);
+            fromNear(below, row, at, split, length, tLow, span);
         }
     }
 
     /** The first k whose weight is (at most 1/2) != nearFirst, by bisection; length if none. */
-    private static int split(double[] at, int base, int length, double tLow, double span, boolean nearFirst) {
+    private static int split(double[] at, int length, double tLow, double span, boolean nearFirst) {
         int low = 0;
         int high = length;
         while (low < high) {
             int middle = (low + high) >>> 1;
-            if ((at[base + middle] - tLow) / span <= HALF == nearFirst) {
+            if ((at[middle] - tLow) / span <= HALF == nearFirst) {
                 low = middle + 1;
             } else {
                 high = middle;
@@ -122,21 +126,21 @@ final class SampleRounds {
     }
 
     /** The blend a + s (b - a), for weights s up to 1/2. */
-    private static void fromNear(double[] below, double[] row, double[] at, int base, int from, int to,
+    private static void fromNear(double[] below, double[] row, double[] at, int from, int to,
                                  double tLow, double span) {
         for (int k = from; k < to; k++) {
             double a = below[k];
-            double s = (at[base + k] - tLow) / span;
+            double s = (at[k] - tLow) / span;
             row[k] = a + s * (row[k] - a);
         }
     }
 
     /** The blend b - (1 - s)(b - a), for weights s above 1/2. */
-    private static void fromFar(double[] below, double[] row, double[] at, int base, int from, int to,
+    private static void fromFar(double[] below, double[] row, double[] at, int from, int to,
                                 double tLow, double span) {
         for (int k = from; k < to; k++) {
             double b = row[k];
-            double s = (at[base + k] - tLow) / span;
+            double s = (at[k] - tLow) / span;
             row[k] = b - (1 - s) * (b - below[k]);
         }
     }
