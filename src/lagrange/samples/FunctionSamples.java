@@ -21,7 +21,7 @@ public final class FunctionSamples implements Mode {
     public static final int DEFAULT_NODES = 11;
     /**
      * The most nodes the recursion draws: its 2^n - 1 calls a sample are 4,095 at 12 nodes, about
-     * 3 ms for the plot's ~540 columns (5.3 us a sample, four times n = 10's measured 1.3 us),
+     * 3 ms for the plot's 531 columns (5.3 us a sample, four times n = 10's measured 1.3 us),
      * under a fifth of a frame after each drag; every node more doubles it (13: 6 ms, 14: 12 ms).
      */
     public static final int MAX_RECURSIVE_NODES = 12;
