@@ -142,4 +142,20 @@ class NevilleSamplePropertiesTest {
         Neville.sample(Method.ITERATIVE, new double[] {1, 0}, new double[] {0.7, 0.1}, new double[] {0.25, 0.5}, out);
         assertEquals(0.39999999999999997, out[1], 0, "from node 1, the near end of nodes ordered 1, 0");
     }
+
+    /** A thread's first plot makes its rows: n + 1 of them, the last for the parameters. */
+    @Example
+    void aFreshThreadsFirstPlotIsRightToo() throws InterruptedException {
+        Throwable[] failure = new Throwable[1];
+        Thread fresh = new Thread(() -> {
+            try {
+                agrees(new double[] {0, 1, 2, 4, 5}, new double[] {1, -2, 3, 0.5, 7}, new double[] {0, 0.5, 1.5, 3, 4.5});
+            } catch (Throwable t) {
+                failure[0] = t;
+            }
+        });
+        fresh.start();
+        fresh.join();
+        assertEquals(null, failure[0]);
+    }
 }
