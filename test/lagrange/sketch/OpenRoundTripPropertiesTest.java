@@ -46,7 +46,7 @@ class OpenRoundTripPropertiesTest {
 
     private static final Arbitrary<Character> KEYS = Arbitraries.of(
             '0', '1', '2', '3', '9', 'r', 'i', 'R', 'r', ',', '.', '.', ' ', '\b',
-            '+', '-', 'c', 'a', 'A', '[', ']', 'g', 'v', 'u', 'j', 'G');
+            '+', '-', 'c', 'a', 'A', '[', ']', 'g', 'v', 'u', 'j', 'G', 'e');
 
     @Provide
     Arbitrary<List<Event>> events() {
