@@ -11,7 +11,6 @@ import processing.core.PGraphics;
  */
 final class Column {
 
-    static final int BACKGROUND = 0xFFFFFFFF;
     static final int RULE = 0xFFC0C0C0;
     /** Between the panels, and around them. */
     static final float GAP = 8;
@@ -41,10 +40,7 @@ final class Column {
         g.pushMatrix();
         g.translate((float) layout.columnX(), (float) layout.columnY());
         g.scale((float) layout.columnScale());
-        g.noStroke();
-        g.fill(BACKGROUND);
-        g.rect(0, 0, width, height);
-        g.stroke(RULE);
+        g.stroke(RULE); // on the frame's white ground
         g.strokeWeight(1);
         if (layout.wide()) {
             g.line(0, 0, 0, height);

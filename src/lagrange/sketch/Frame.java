@@ -58,15 +58,36 @@ final class Frame {
         return Layout.of(g.width, g.height, band);
     }
 
+    /** Grey where neither the stage nor the column is: around both, and beside a stage narrower than its band. */
+    private static void letterbox(PGraphics g, Layout layout) {
+        float left = (float) Math.min(layout.stageX(), layout.columnX());
+        float top = (float) layout.stageY();
+        float side = (float) (Layout.STAGE * layout.scale());
+        float right = (float) Math.max(layout.stageX() + side,
+                layout.hasColumn() ? layout.columnX() + layout.columnWidth() * layout.columnScale() : 0);
+        float bottom = (float) Math.max(top + side,
+                layout.hasColumn() ? layout.columnY() + layout.columnHeight() * layout.columnScale() : 0);
+        g.noStroke();
+        g.fill(LETTERBOX);
+        g.rect(0, 0, g.width, top);
+        g.rect(0, bottom, g.width, g.height - bottom);
+        g.rect(0, top, left, bottom - top);
+        g.rect(right, top, g.width - right, bottom - top);
+        if (!layout.wide()) {
+            g.rect(left, top, (float) layout.stageX() - left, side);
+            g.rect((float) layout.stageX() + side, top, right - (float) layout.stageX() - side, side);
+        }
+    }
+
     /** Draws the frame into g, laid out as {@code layout} says (computed for this content, or kept from a press). */
     void draw(PGraphics g, Layout layout, Content content) {
-        g.background(LETTERBOX);
+        // one fill of the whole window, the ground of the stage and the column; the letterbox
+        // only where the window is not the shape of both (a fill is a pass over every pixel)
+        g.background(Sketch.BACKGROUND);
+        letterbox(g, layout);
         g.pushMatrix();
         g.translate((float) layout.stageX(), (float) layout.stageY());
         g.scale((float) layout.scale());
-        g.noStroke();
-        g.fill(Sketch.BACKGROUND);
-        g.rect(0, 0, Layout.STAGE, Layout.STAGE);
         g.clip(0, 0, Layout.STAGE, Layout.STAGE);
         content.view().draw(g);
         boolean inStage = !layout.wide() || stageMessage(g, content);
