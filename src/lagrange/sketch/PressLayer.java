@@ -6,6 +6,7 @@ import java.util.Map;
 import java.util.function.Consumer;
 import lagrange.curve.Curves;
 import lagrange.curve.Scheme;
+import lagrange.window.Layout;
 import processing.awt.PGraphicsJava2D;
 import processing.core.PGraphics;
 
@@ -23,6 +24,7 @@ final class PressLayer {
     private final int[] shownPresses = new int[Scheme.values().length];
     private final int[] wantedPresses = new int[Scheme.values().length];
     private PGraphicsJava2D layer;
+    private Placement shownPlacement;
     /** The layer as an opaque image, so that the copy each frame is a blit, not a blend per pixel. */
     private BufferedImage opaque;
 
@@ -44,38 +46,63 @@ final class PressLayer {
         if (!any) {
             return false;
         }
-        if (layer == null || layer.width != g.width || layer.height != g.height
-                || !Arrays.equals(shownPresses, wantedPresses)) {
-            redraw(g, curves, order, strokes, still);
+        Placement placement = Placement.of(g);
+        if (layer == null || !placement.equals(shownPlacement) || !Arrays.equals(shownPresses, wantedPresses)) {
+            redraw(g, placement, curves, order, strokes, still);
         }
-        copy(g);
+        copy(g, placement);
         return true;
     }
 
     /**
-     * The layer onto g at (0, 0). Processing's image() blends it from its cache pixel by pixel,
-     * through Java2D's interpolating transform even at 1:1; onto a Java2D canvas the opaque copy
-     * drawn at an integer offset is a blit, the same pixels.
+     * Where the stage lies on g, as the frame's transform says (window pixels, before the
+     * screen's density): the layer is the stage's square at that scale, its corner on the
+     * whole pixel at or before the stage's, so that copying it is a blit.
      */
-    private void copy(PGraphics g) {
-        if (g instanceof PGraphicsJava2D java2d && java2d.g2 != null && opaque != null) {
-            java2d.g2.drawImage(opaque, 0, 0, null);
-        } else {
-            g.image(layer, 0, 0);
+    private record Placement(float x, float y, float scale, int side) {
+
+        static Placement of(PGraphics g) {
+            processing.core.PMatrix2D m = (processing.core.PMatrix2D) g.getMatrix();
+            float density = g.pixelDensity;
+            float x = m.m02 / density;
+            float y = m.m12 / density;
+            float scale = m.m00 / density;
+            return new Placement(x, y, scale, (int) Math.ceil(Layout.STAGE * scale) + 1);
         }
     }
 
-    private void redraw(PGraphics g, Curves curves, Scheme[] order, Map<Scheme, CurveStroke> strokes,
-            Consumer<PGraphics> still) {
-        if (layer == null || layer.width != g.width || layer.height != g.height) {
+    /**
+     * The layer onto g at its whole-pixel corner, with none of the stage's scale (the frame's
+     * clip to the stage stays). Processing's image() blends it from its cache pixel by pixel,
+     * through Java2D's interpolating transform even at 1:1; onto a Java2D canvas the opaque copy
+     * drawn at an integer offset is a blit, the same pixels.
+     */
+    private void copy(PGraphics g, Placement placement) {
+        g.pushMatrix();
+        g.resetMatrix();
+        int x = (int) Math.floor(placement.x());
+        int y = (int) Math.floor(placement.y());
+        if (g instanceof PGraphicsJava2D java2d && java2d.g2 != null && opaque != null && g.pixelDensity == 1) {
+            java2d.g2.drawImage(opaque, x, y, null);
+        } else {
+            g.image(layer, x, y);
+        }
+        g.popMatrix();
+    }
+
+    private void redraw(PGraphics g, Placement placement, Curves curves, Scheme[] order,
+            Map<Scheme, CurveStroke> strokes, Consumer<PGraphics> still) {
+        if (layer == null || layer.width != placement.side()) {
             layer = new PGraphicsJava2D();
             layer.setParent(g.parent);
             layer.setPrimary(false);
             layer.smooth(g.smooth);
-            layer.setSize(g.width, g.height);
+            layer.setSize(placement.side(), placement.side());
         }
         layer.beginDraw();
         layer.background(Sketch.BACKGROUND); // opaque: the copy replaces the frame's background
+        layer.translate(placement.x() - (float) Math.floor(placement.x()), placement.y() - (float) Math.floor(placement.y()));
+        layer.scale(placement.scale());
         for (Scheme scheme : order) {
             if (wantedPresses[scheme.ordinal()] >= 0) {
                 strokes.get(scheme).drawAtPress(layer, curves);
@@ -91,5 +118,6 @@ final class PressLayer {
             copy.dispose();
         }
         System.arraycopy(wantedPresses, 0, shownPresses, 0, shownPresses.length);
+        shownPlacement = placement;
     }
 }

@@ -167,4 +167,40 @@ class StageLayoutViewTest {
             }
         }
     }
+
+    /**
+     * While a point is held the curve as it was at the press is a layer drawn once and copied
+     * each frame: in any window it lies where the curve lies, the part far from the held point
+     * faded in place.
+     */
+    @ParameterizedTest
+    @CsvSource(textBlock = SIZES)
+    void thePressTimeCurveLiesWhereTheCurveIsInAnyWindow(int width, int height) {
+        SubdivisionCurveView view = (SubdivisionCurveView) views().get(1);
+        SubdivisionCurve curve = (SubdivisionCurve) view.mode();
+        int[][] clicks = {{80, 470}, {150, 220}, {260, 330}, {360, 150}, {470, 300}, {540, 480}, {560, 250}};
+        for (int[] c : clicks) {
+            curve.press(c[0], c[1]);
+            curve.release();
+        }
+        curve.key('j', 0, 0); // two curves: a legend, so a band in the square window too
+        curve.press(540, 480);
+        curve.drag(545, 470);
+        PGraphics g = Offscreen.frame(view, width, height);
+        Layout layout = Offscreen.layout(view, width, height);
+        int faded = CurveStroke.faded(SubdivisionCurveView.CURVE_COLOUR);
+        double[][] points = curve.curves().points(lagrange.curve.Scheme.LECTURE);
+        int checked = 0;
+        for (int k = 0; k < points.length / 3; k++) { // the first edges: far from point 5, unmoved
+            final double[] p = points[k];
+            if (java.util.Arrays.stream(clicks).anyMatch(c -> Math.hypot(c[0] - p[0], c[1] - p[1]) < 15)) {
+                continue; // under a disk
+            }
+            int[] at = inPicture(layout, points[k][0], points[k][1]);
+            assertTrue(Pixels.near((x, y) -> Offscreen.pixel(g, x, y), g.width, g.height, at[0], at[1], 2, faded,
+                    Pixels.TOLERANCE), "the faded curve at sample " + k + " in a window of " + width + " x " + height);
+            checked++;
+        }
+        assertTrue(checked > 5);
+    }
 }
