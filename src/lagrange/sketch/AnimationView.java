@@ -79,7 +79,7 @@ final class AnimationView implements View {
             disk(g, k, KEYFRAME_ALPHA, 1);
         }
         animation.pose().ifPresent(pose -> disk(g, pose, 255, 2.5f));
-        g.clip(0, 0, Layout.STAGE, Layout.STAGE); // the stage's own clip, as the frame set it
+        Header.clipToDrawingArea(g); // the frame's clip, for the numbers and the timeline
         // the numbers last, each on a halo, so that neither the animated disk nor a dark fill hides one
         g.textFont(fonts.text);
         for (int i = 0; i < keyframes.size(); i++) {

@@ -88,8 +88,9 @@ final class Frame {
         g.pushMatrix();
         g.translate((float) layout.stageX(), (float) layout.stageY());
         g.scale((float) layout.scale());
-        g.clip(0, 0, Layout.STAGE, Layout.STAGE);
+        Header.clipToDrawingArea(g);
         content.view().draw(g);
+        g.clip(0, 0, Layout.STAGE, Layout.STAGE);
         boolean inStage = !layout.wide() || stageMessage(g, content);
         header.draw(g, content.index(), content.modes(), content.view(), inStage ? content.messages() : "",
                 content.lessonLine());

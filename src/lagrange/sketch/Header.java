@@ -83,10 +83,6 @@ final class Header {
     /** As above; a lesson's {@code lessonLine} ("page 5 of 19: ...") stands in the mode's line when not "". */
     void draw(PGraphics g, int index, int modes, View view, String messages, String lessonLine) {
         Mode mode = view.mode();
-        g.noStroke();
-        g.fill(255, BAND_ALPHA);
-        g.rect(0, 0, Layout.STAGE, TOP_BAND);
-        g.rect(0, Layout.STAGE - BOTTOM_BAND, Layout.STAGE, BOTTOM_BAND);
         g.textAlign(PConstants.LEFT, PConstants.BASELINE);
         g.textFont(fonts.heading);
         g.fill(0);
@@ -115,6 +111,14 @@ final class Header {
         for (int i = 0; i < Math.min(help.length, HELP_LINES); i++) {
             g.text(TextFit.shorten(g, help[i], Layout.STAGE - 2 * MARGIN), MARGIN, Layout.STAGE - BOTTOM_BAND + LINE + i * LINE);
         }
+    }
+
+    /**
+     * Clips g to the drawing area between the header's bands, in stage units: what a view draws
+     * never lies under the header's text, which then needs no band of its own to hide it.
+     */
+    static void clipToDrawingArea(PGraphics g) {
+        g.clip(0, TOP_BAND, Layout.STAGE, Layout.STAGE - TOP_BAND - BOTTOM_BAND);
     }
 
     /** Which mode is on, and the keys every mode shares. */

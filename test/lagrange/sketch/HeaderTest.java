@@ -117,19 +117,26 @@ class HeaderTest {
         lagrange.mode.Area free = Header.freeArea(Sketch.SIZE, Sketch.SIZE, 10);
         PGraphics g = Offscreen.canvas();
         g.beginDraw();
-        g.background(0);
+        g.background(255);
+        // a view that paints everything black, clipped as the frame clips views
+        Header.clipToDrawingArea(g);
+        g.noStroke();
+        g.fill(0);
+        g.rect(0, 0, Sketch.SIZE, Sketch.SIZE);
+        g.noClip();
         FunctionPlot plot = new FunctionPlot(Sketch.SIZE, Sketch.SIZE);
         plot.key('9', 0, 0); // a message, so that the message line is drawn too
         new Header(data.toFile(), Offscreen.APPLET, Offscreen.FONTS).draw(g, 0, 3,
-                new FunctionPlotView(plot, Offscreen.FONTS), "");
+                new FunctionPlotView(plot, Offscreen.FONTS), Header.messages(plot.message()));
         g.endDraw();
         g.loadPixels();
-        // on black, every pixel the header covers turns light: the free area, with its margin, stays black
+        // the free area, with its margin, stays black: no header text and no message over it
         for (int x = (int) free.left() - 10; x <= free.right() + 9; x += 5) {
             assertEquals(0xFF000000, Offscreen.pixel(g, x, (int) free.top() - 10), "top at x = " + x);
             assertEquals(0xFF000000, Offscreen.pixel(g, x, (int) free.bottom() + 9), "bottom at x = " + x);
         }
-        assertTrue(Offscreen.pixel(g, 300, (int) free.top() - 11) != 0xFF000000, "the header band ends there");
+        assertTrue(Offscreen.pixel(g, 300, (int) free.top() - 11) != 0xFF000000, "the drawing area ends there");
+        assertTrue(Offscreen.pixel(g, 300, (int) free.bottom() + 11) != 0xFF000000, "the message's band begins there");
     }
 
     @Test
