@@ -34,6 +34,9 @@ final class PyramidPanel implements Panel {
     private final int level;
     private final int methodColour;
     private final int mostRows;
+    /** The width {@link #lines} was measured for. */
+    private float linesWidth = Float.NaN;
+    private int lines;
 
     /** The pyramid of {@code values} with {@code level} chosen, at most {@code mostRows} rows of it. */
     PyramidPanel(ProbeValues values, int level, int methodColour, int mostRows) {
@@ -58,20 +61,30 @@ final class PyramidPanel implements Panel {
      * in a pyramid of ten points.
      */
     private int cellLines(PGraphics g, float width) {
+        if (width == linesWidth) {
+            return lines;
+        }
+        linesWidth = width;
+        lines = countCellLines(g, width);
+        return lines;
+    }
+
+    /** Measures every entry: the panel's costliest step, so {@link #cellLines} keeps its answer for the width. */
+    private int countCellLines(PGraphics g, float width) {
         float room = (width - 2 * MARGIN) / values.n() - 6;
         g.textFont(SMALL);
-        int lines = 1;
+        int most = 1;
         for (int j = 0; j < values.n(); j++) {
             for (int i = 0; i + j < values.n(); i++) {
                 if (g.textWidth(named(j, i)) > room || g.textWidth(below(j, i)) > room) {
                     return 3;
                 }
                 if (g.textWidth(named(j, i) + "  " + below(j, i)) > room) {
-                    lines = 2;
+                    most = 2;
                 }
             }
         }
-        return lines;
+        return most;
     }
 
     /** An entry's name and its value at t*. */

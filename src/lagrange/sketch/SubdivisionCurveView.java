@@ -106,7 +106,7 @@ final class SubdivisionCurveView implements View {
         if (curve.size() < 2 || !beside && !several) {
             return List.of();
         }
-        return List.of(new CurveLegend(settings, SubdivisionCurveView::colour, fonts.text));
+        return List.of(new CurveLegend(settings, SubdivisionCurveView::colour, fonts.column));
     }
 
     /**
