@@ -207,4 +207,10 @@ final class RealWindow implements AutoCloseable {
         xdotool("key", keysym);
         pause();
     }
+
+    /** Resizes the window by X, as a user dragging its corner would (there is no window manager under Xvfb). */
+    void resize(int width, int height) throws IOException, InterruptedException {
+        xdotool("windowsize", window, Integer.toString(width), Integer.toString(height));
+        Thread.sleep(800);
+    }
 }
