@@ -21,10 +21,11 @@ public record Area(double left, double top, double right, double bottom) {
     }
 
     /**
-     * The stage: the 600 x 600 square of window pixels (at the default size) that every mode
-     * draws in and every file's coordinates are in. A point of a file off it was never on a window.
+     * The stage: the {@link lagrange.window.Layout#STAGE} square (window pixels at the default
+     * size) that every mode draws in and every file's coordinates are in. A point of a file off
+     * it was never on a window.
      */
-    public static final Area STAGE = window(600, 600);
+    public static final Area STAGE = window(lagrange.window.Layout.STAGE, lagrange.window.Layout.STAGE);
 
     /** All the pixels of a window of the given size. */
     public static Area window(double width, double height) {

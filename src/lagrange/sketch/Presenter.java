@@ -31,6 +31,17 @@ final class Presenter {
         this.fonts = fonts;
     }
 
+    /**
+     * The page a key asks for: +1 for PAGE DOWN (what presenters' remotes send) and n, -1 for
+     * PAGE UP and b, 0 for any other key.
+     */
+    static int direction(char key, int keyCode) {
+        if (key == processing.core.PConstants.CODED) {
+            return keyCode == java.awt.event.KeyEvent.VK_PAGE_DOWN ? 1 : keyCode == java.awt.event.KeyEvent.VK_PAGE_UP ? -1 : 0;
+        }
+        return key == 'n' || key == 'N' ? 1 : key == 'b' || key == 'B' ? -1 : 0;
+    }
+
     boolean isOn() {
         return lesson != null;
     }

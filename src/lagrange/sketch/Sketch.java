@@ -128,9 +128,7 @@ public class Sketch extends PApplet {
         if (!presenter.isOn()) {
             return false;
         }
-        int direction = key == CODED ? (keyCode == java.awt.event.KeyEvent.VK_PAGE_DOWN ? 1
-                : keyCode == java.awt.event.KeyEvent.VK_PAGE_UP ? -1 : 0)
-                : key == 'n' || key == 'N' ? 1 : key == 'b' || key == 'B' ? -1 : 0;
+        int direction = Presenter.direction(key, keyCode);
         if (direction != 0) {
             mode().release();
             showPage(presenter.step(direction, opener));

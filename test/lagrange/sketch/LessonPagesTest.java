@@ -53,4 +53,48 @@ class LessonPagesTest {
         assertEquals("(-1, 4, 4, -1)/6 at t* = 300", three, "-1/6, 2/3, 2/3, -1/6");
         assertEquals("(-1, 9, 9, -1)/16 at t* = 300", four);
     }
+
+    @org.junit.jupiter.api.io.TempDir
+    java.nio.file.Path folder;
+
+    /** A broken page is named, and the lesson goes on with the next; a page with no caption is named too. */
+    @Test
+    void aPageThatCannotBeReadIsNamedAndTheLessonGoesOn() throws Exception {
+        java.nio.file.Files.copy(new File(LESSON, "01-the-problem.json").toPath(), folder.resolve("1-good.json"));
+        java.nio.file.Files.writeString(folder.resolve("2-broken.json"), "{\"format\": 1, \"mode\": ");
+        java.nio.file.Files.copy(new File("data/examples/1-part-a-five-points.json").toPath(), folder.resolve("3-no-caption.json"));
+        java.nio.file.Files.copy(new File(LESSON, "03-the-key-idea-for-n-3.json").toPath(), folder.resolve("4-good.json"));
+        OpenerTest fresh = new OpenerTest();
+        Opener opener = new Opener(new File("target/none"), new File("target/none"), fresh.views);
+        Presenter presenter = new Presenter(Offscreen.FONTS);
+        String printed = Console.capture(() -> {
+            assertEquals(0, presenter.start(Lesson.pagesIn(folder.toFile()), folder.toString(), opener).view());
+            Opener.Opened broken = presenter.step(1, opener);
+            assertEquals(-1, broken.view());
+            assertTrue(broken.message().contains("2-broken.json"), broken.message());
+            assertTrue(presenter.line().startsWith("page 2 of 4"), presenter.line());
+            Opener.Opened uncaptioned = presenter.step(1, opener);
+            assertTrue(uncaptioned.message().contains("3-no-caption.json") && uncaptioned.message().contains("caption"),
+                    uncaptioned.message());
+            Opener.Opened good = presenter.step(1, opener);
+            assertEquals(0, good.view(), "the lesson goes on");
+            assertEquals("", good.message());
+            assertTrue(presenter.line().startsWith("page 4 of 4: The key idea for n = 3"), presenter.line());
+            assertEquals(-1, presenter.step(1, opener).view(), "past the last page: nothing opens");
+            return null;
+        }).printed();
+        assertTrue(printed.contains("2-broken.json"), "the console names the broken page too: " + printed);
+    }
+
+    @Test
+    void pageDownAndNGoOnPageUpAndBGoBackAndNoOtherKeyDoes() {
+        assertEquals(1, Presenter.direction(processing.core.PConstants.CODED, java.awt.event.KeyEvent.VK_PAGE_DOWN));
+        assertEquals(-1, Presenter.direction(processing.core.PConstants.CODED, java.awt.event.KeyEvent.VK_PAGE_UP));
+        assertEquals(0, Presenter.direction(processing.core.PConstants.CODED, java.awt.event.KeyEvent.VK_UP));
+        assertEquals(1, Presenter.direction('n', 0));
+        assertEquals(1, Presenter.direction('N', 0));
+        assertEquals(-1, Presenter.direction('b', 0));
+        assertEquals(-1, Presenter.direction('B', 0));
+        assertEquals(0, Presenter.direction('p', 0));
+    }
 }
