@@ -88,9 +88,9 @@ class LessonPagesTest {
 
     @Test
     void pageDownAndNGoOnPageUpAndBGoBackAndNoOtherKeyDoes() {
-        assertEquals(1, Presenter.direction(processing.core.PConstants.CODED, java.awt.event.KeyEvent.VK_PAGE_DOWN));
-        assertEquals(-1, Presenter.direction(processing.core.PConstants.CODED, java.awt.event.KeyEvent.VK_PAGE_UP));
-        assertEquals(0, Presenter.direction(processing.core.PConstants.CODED, java.awt.event.KeyEvent.VK_UP));
+        assertEquals(1, Presenter.direction((char) processing.core.PConstants.CODED, java.awt.event.KeyEvent.VK_PAGE_DOWN));
+        assertEquals(-1, Presenter.direction((char) processing.core.PConstants.CODED, java.awt.event.KeyEvent.VK_PAGE_UP));
+        assertEquals(0, Presenter.direction((char) processing.core.PConstants.CODED, java.awt.event.KeyEvent.VK_UP));
         assertEquals(1, Presenter.direction('n', 0));
         assertEquals(1, Presenter.direction('N', 0));
         assertEquals(-1, Presenter.direction('b', 0));
