@@ -34,7 +34,7 @@ class KeysWhileDraggingTest {
 
     @ParameterizedTest(name = "key {0}")
     @ValueSource(chars = {'0', '1', '2', '3', '4', '5', '9', ',', '.', 'r', 'R', 'i', 's', 'S', ' ', '\b', '\u007f',
-        '+', '=', '-', 'c', 'C', 'e', 'E', 'a', 'A', '[', ']', 'g', 'p', 'P', 'j', 'u', 'v', 'o', '\t', 'x'})
+        '+', '=', '-', 'c', 'C', 'e', 'E', 't', 'T', 'a', 'A', '[', ']', 'g', 'p', 'P', 'j', 'u', 'v', 'o', '\t', 'x'})
     void theFunctionPlotDragsOnlyAPointStillInUse(char key) {
         FunctionPlot plot = new FunctionPlot(600, 600);
         plot.press(590, 300); // point 4
@@ -49,7 +49,7 @@ class KeysWhileDraggingTest {
             }
             assertArrayEquals(before.get(i), after.get(i), "point " + i + " stays");
         }
-        if ("rRieE".indexOf(key) >= 0) {
+        if ("rRieEtT".indexOf(key) >= 0) {
             assertArrayEquals(new double[] {300, 100}, after.get(4), "a key that changes no point leaves the drag on");
         }
     }
