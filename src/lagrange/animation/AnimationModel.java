@@ -72,7 +72,7 @@ public final class AnimationModel implements Mode {
 
     @Override
     public String help() {
-        return "click: add   drag: move   timeline, \u2190 / \u2192: set the time   0-9: select   + / -: size   c: colour\n"
+        return "click: add   drag: move   timeline, \u2190 / \u2192: time   0-9: select   + / -: size   c: colour\n"
                 + "a / A: turn   [ / ]: earlier / later   g: global / local   SPACE: play   BACKSPACE: delete";
     }
 

@@ -92,8 +92,8 @@ public final class SubdivisionCurve implements Mode {
 
     @Override
     public String help() {
-        return "click: add a point   drag: move it   r / R: level down / up   BACKSPACE: remove last\n"
-                + "SPACE: clear   u: t-values   j: J-spline   [ / ]: its s   c: Catmull-Rom   g: global polynomial";
+        return "click: add   drag: move   r / R: level   BACKSPACE: remove last   SPACE: clear\n"
+                + "u: t-values   j: J-spline   [ / ]: its s   c: Catmull-Rom   g: global polynomial";
     }
 
     @Override

@@ -114,8 +114,8 @@ public final class FunctionPlot implements Mode {
 
     @Override
     public String help() {
-        return "drag: move a point   0-9: select   r / i: recursive / iterative   , / .: fewer / more points\n"
-                + "v: pyramid   t: hold t*   LEFT / RIGHT: t*   UP / DOWN: level   e: explain   (. at the mouse)";
+        return "drag: move   0-9: select   , / .: fewer / more points (. at the mouse)   e: explain\n"
+                + "v: pyramid   t: hold t*   \u2190 / \u2192: t*   \u2191 / \u2193: level   r / i: recursive / iterative";
     }
 
     @Override

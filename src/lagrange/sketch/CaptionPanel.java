@@ -31,7 +31,7 @@ final class CaptionPanel implements Panel {
     }
 
     private List<String> lines(PGraphics g, String text, float width) {
-        g.textFont(fonts.column);
+        g.textFont(fonts.text);
         return text.isEmpty() ? List.of() : TextFit.wrap(g, text, MOST_LINES, width - 2 * MARGIN);
     }
 

@@ -5,7 +5,6 @@ import lagrange.plot.Explanation;
 import lagrange.plot.Explanations;
 import lagrange.plot.FunctionPlot;
 import lagrange.plot.Pyramid;
-import processing.core.PFont;
 import processing.core.PGraphics;
 
 /**
@@ -15,15 +14,12 @@ import processing.core.PGraphics;
  */
 final class ExplanationOverlay {
 
-    /** The face of the probe's labels, the window's text face. */
-    private static final PFont LABELS = new PFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 13), true);
-
     private ExplanationOverlay() {
     }
 
     /** The shown explanation's panel, or null when none is shown: for the column. */
-    static Panel panel(FunctionPlot plot) {
-        return ExplanationPanel.of(plot.explanations());
+    static Panel panel(FunctionPlot plot, Fonts fonts) {
+        return ExplanationPanel.of(plot.explanations(), fonts);
     }
 
     /** The key idea's G, B and R, under the points; nothing for the other explanations. */
@@ -36,9 +32,9 @@ final class ExplanationOverlay {
 
     /**
      * The probe (when the pyramid does not draw it already) and the key idea's values at it, in
-     * the stage; the panel is in the column ({@link #panel}).
+     * the stage, its labels in the body face; the panel is in the column ({@link #panel}).
      */
-    static void drawAtProbe(PGraphics g, FunctionPlot plot) {
+    static void drawAtProbe(PGraphics g, FunctionPlot plot, Fonts fonts) {
         Explanations explanations = plot.explanations();
         if (explanations.shown() == Explanation.OFF) {
             return;
@@ -47,7 +43,7 @@ final class ExplanationOverlay {
         Area area = plot.area();
         float top = (float) area.top() - NumberedDisk.DIAMETER / 2;
         float bottom = (float) area.bottom() + NumberedDisk.DIAMETER / 2;
-        g.textFont(LABELS);
+        g.textFont(fonts.text);
         if (!pyramid.isShown()) {
             PyramidCurves.drawProbe(g, pyramid, top, bottom, false);
         }

@@ -1,6 +1,5 @@
 package lagrange.sketch;
 
-import java.awt.Font;
 import java.util.ArrayList;
 import java.util.List;
 import lagrange.plot.Explanations;
@@ -8,7 +7,6 @@ import lagrange.plot.IterationTrace;
 import lagrange.plot.KeyIdea;
 import lagrange.plot.RecursionTrace;
 import processing.core.PConstants;
-import processing.core.PFont;
 import processing.core.PGraphics;
 
 /**
@@ -19,21 +17,23 @@ import processing.core.PGraphics;
  */
 final class ExplanationPanel implements Panel {
 
-    private static final PFont TEXT = new PFont(new Font(Font.SANS_SERIF, Font.PLAIN, 11), true);
-    private static final PFont TITLE = new PFont(new Font(Font.SANS_SERIF, Font.BOLD, 11), true);
-    private static final PFont CODE = new PFont(new Font(Font.MONOSPACED, Font.PLAIN, 10), true);
     static final float MARGIN = 6;
-    static final float LINE = 13;
+    /** A line of the body text ({@link Fonts#BODY} units) with its leading. */
+    static final float LINE = 17;
+    /** The title's line, in the heading's face. */
+    static final float TITLE_LINE = 20;
     static final int CODE_COLOUR = 0xFF203060;
     static final int TEXT_COLOUR = 0xFF000000;
 
+    private final Fonts fonts;
     private final String title;
     private final List<String> code;
     private final List<String> lines;
     private final int[] colours;
 
-    /** A panel; {@code colours[i]} colours line i (lines beyond it are black). */
-    ExplanationPanel(String title, List<String> code, List<String> lines, int... colours) {
+    /** A panel in these faces; {@code colours[i]} colours line i (lines beyond it are black). */
+    ExplanationPanel(Fonts fonts, String title, List<String> code, List<String> lines, int... colours) {
+        this.fonts = fonts;
         this.title = title;
         this.code = code;
         this.lines = lines;
@@ -41,7 +41,7 @@ final class ExplanationPanel implements Panel {
     }
 
     /** The panel of the explanation {@code explanations} shows, or null when it shows none. */
-    static ExplanationPanel of(Explanations explanations) {
+    static ExplanationPanel of(Explanations explanations, Fonts fonts) {
         String problem = explanations.problem();
         String title = switch (explanations.shown()) {
             case OFF -> null;
@@ -59,29 +59,29 @@ final class ExplanationPanel implements Panel {
             default -> List.of();
         };
         if (!problem.isEmpty()) {
-            return new ExplanationPanel(title, code, List.of(problem));
+            return new ExplanationPanel(fonts, title, code, List.of(problem));
         }
         double t = explanations.probe();
         return switch (explanations.shown()) {
             case KEY_IDEA -> {
                 KeyIdea idea = explanations.keyIdea();
-                yield new ExplanationPanel(title, code, idea.lines(t), KeyIdeaCurves.G_COLOUR, KeyIdeaCurves.B_COLOUR,
+                yield new ExplanationPanel(fonts, title, code, idea.lines(t), KeyIdeaCurves.G_COLOUR, KeyIdeaCurves.B_COLOUR,
                         KeyIdeaCurves.R_COLOUR);
             }
-            case UNIQUENESS -> new ExplanationPanel(title, code, explanations.uniqueness().lines());
-            case RECURSIVE -> new ExplanationPanel(title, code, explanations.recursion().lines());
-            default -> new ExplanationPanel(title, code, explanations.iteration().lines());
+            case UNIQUENESS -> new ExplanationPanel(fonts, title, code, explanations.uniqueness().lines());
+            case RECURSIVE -> new ExplanationPanel(fonts, title, code, explanations.recursion().lines());
+            default -> new ExplanationPanel(fonts, title, code, explanations.iteration().lines());
         };
     }
 
     @Override
     public float height(PGraphics g, float width) {
-        return MARGIN + LINE * (1 + code.size() + wrapped(g, width).size()) + MARGIN;
+        return MARGIN + TITLE_LINE + LINE * (code.size() + wrapped(g, width).size()) + MARGIN;
     }
 
     /** The computed lines wrapped to the width, each with the colour of the line it came from. */
     private List<Part> wrapped(PGraphics g, float width) {
-        g.textFont(TEXT);
+        g.textFont(fonts.text);
         List<Part> out = new ArrayList<>();
         for (int i = 0; i < lines.size(); i++) {
             int colour = i < colours.length ? colours[i] : TEXT_COLOUR;
@@ -102,11 +102,11 @@ final class ExplanationPanel implements Panel {
         g.textAlign(PConstants.LEFT, PConstants.TOP);
         float room = w - 2 * MARGIN;
         float line = y + MARGIN;
-        g.textFont(TITLE);
+        g.textFont(fonts.heading);
         g.fill(TEXT_COLOUR);
         g.text(TextFit.shorten(g, title, room), x + MARGIN, line);
-        line += LINE;
-        g.textFont(CODE);
+        line += TITLE_LINE;
+        g.textFont(fonts.code);
         g.fill(CODE_COLOUR);
         for (String codeLine : code) {
             g.text(TextFit.shorten(g, codeLine, room), x + MARGIN, line);

@@ -9,13 +9,17 @@ import processing.core.PFont;
  */
 final class Fonts {
 
-    final PFont text = new PFont(new Font(Font.SANS_SERIF, Font.PLAIN, 13), true);
-    final PFont heading = new PFont(new Font(Font.SANS_SERIF, Font.BOLD, 16), true);
+    /** The body text's size in stage units. */
+    static final int BODY = 14;
+
     /**
-     * The column's body text (captions, messages, the legend): a point larger than the stage's,
-     * so that a lesson's caption on a 1920 x 1080 projector (1.8 pixels a unit) is 25 pixels high.
+     * The body text, on the stage and in the column: 14 units, so that on a 1920 x 1080 projector
+     * (1.8 pixels a unit with {@code --present}) it is 25 pixels high, above the 24 a hall needs.
      */
-    final PFont column = new PFont(new Font(Font.SANS_SERIF, Font.PLAIN, 14), true);
+    final PFont text = new PFont(new Font(Font.SANS_SERIF, Font.PLAIN, BODY), true);
+    final PFont heading = new PFont(new Font(Font.SANS_SERIF, Font.BOLD, 16), true);
+    /** The lecture's code, fixed width so that its indentation stays: 11 units, 20 pixels projected. */
+    final PFont code = new PFont(new Font(Font.MONOSPACED, Font.PLAIN, 11), true);
     /** For the few words in the picture's box, which is 61 pixels wide. */
     final PFont small = new PFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10), true);
 }

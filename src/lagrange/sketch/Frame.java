@@ -40,7 +40,7 @@ final class Frame {
         List<Panel> panels = new ArrayList<>(content.lesson());
         panels.addAll(content.view().panels(wide));
         if (wide && !stageMessage(g, content)) {
-            panels.add(new MessagePanel(content.messages(), fonts.column));
+            panels.add(new MessagePanel(content.messages(), fonts.text));
         }
         return panels;
     }

@@ -63,7 +63,7 @@ final class FunctionPlotView implements View {
         if (pyramid.isShown()) {
             drawPyramid(g, pyramid, withPyramid);
         }
-        ExplanationOverlay.drawAtProbe(g, plot);
+        ExplanationOverlay.drawAtProbe(g, plot, fonts);
         drawConstraints(g);
     }
 
@@ -83,7 +83,7 @@ final class FunctionPlotView implements View {
     @Override
     public List<Panel> panels(boolean beside) {
         List<Panel> panels = new java.util.ArrayList<>();
-        Panel explanation = ExplanationOverlay.panel(plot);
+        Panel explanation = ExplanationOverlay.panel(plot, fonts);
         if (explanation != null) {
             panels.add(explanation);
         }

@@ -123,7 +123,7 @@ final class Header {
 
     /** Which mode is on, and the keys every mode shares. */
     static String modeLine(int index, int modes, String name) {
-        return "mode " + (index + 1) + " of " + modes + " (TAB): " + name + "   " + COMMON_KEYS;
+        return (index + 1) + " of " + modes + " (TAB): " + name + "   " + COMMON_KEYS;
     }
 
     /** The room of top line {@code line}: up to the picture while beside it, else the whole width. */

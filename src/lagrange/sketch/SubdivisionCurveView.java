@@ -106,7 +106,7 @@ final class SubdivisionCurveView implements View {
         if (curve.size() < 2 || !beside && !several) {
             return List.of();
         }
-        return List.of(new CurveLegend(settings, SubdivisionCurveView::colour, fonts.column));
+        return List.of(new CurveLegend(settings, SubdivisionCurveView::colour, fonts.text));
     }
 
     /**
@@ -134,9 +134,10 @@ final class SubdivisionCurveView implements View {
         int distinct = onCurve == 0 ? 0 : (onCurve - 1 >> curve.levels()) + 1;
         String merged = distinct < curve.size() ? " (" + (curve.size() - distinct) + " on its neighbour, merged)" : "";
         CurveSettings settings = curve.settings();
-        String swing = settings.shows(Scheme.GLOBAL) && curve.curves().globalLeaves() ? "   global swings out" : "";
-        // "level", not "subdivision level": the mode line above names the subdivision, and with
-        // "global swings out" the status must still fit on one line
+        // a note of what is surprising now goes on a line of its own, below the status
+        String swing = settings.shows(Scheme.GLOBAL) && curve.curves().globalLeaves() ? "\nglobal swings out" : "";
+        // "level", not "subdivision level": the mode line above names the subdivision, and the
+        // status must fit on one line left of the picture
         return "level " + curve.levels() + " of " + Subdivision.MAX_LEVELS
                 + "   " + curve.size() + (curve.size() == 1 ? " point" : " points") + merged + ", " + onCurve
                 + " on the curve   " + CurveSettings.name(settings.parametrization()) + " t" + swing;

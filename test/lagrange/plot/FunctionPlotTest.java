@@ -251,7 +251,7 @@ class FunctionPlotTest {
         for (String line : lines) {
             assertTrue(line.length() <= 95, line.length() + " characters: " + line);
         }
-        for (String key : new String[] {"0-9", "r / i", ", / .", "at the mouse", "v:", "LEFT / RIGHT", "UP / DOWN", "e: explain", "t: hold t*"}) {
+        for (String key : new String[] {"0-9", "r / i", ", / .", "at the mouse", "v:", "\u2190 / \u2192: t*", "\u2191 / \u2193: level", "e: explain", "t: hold t*"}) {
             assertTrue(plot.help().contains(key), key);
         }
         assertFalse(plot.help().contains("snap") || plot.help().contains("TAB"), "the header says those for every mode");

@@ -91,7 +91,7 @@ class ExplanationViewTest {
     void offDrawsNoPanelAndNoKeyIdea() {
         FunctionPlot plot = threePoints("eeeee");
         assertEquals(Explanation.OFF, plot.explanations().shown());
-        assertNull(ExplanationOverlay.panel(plot));
+        assertNull(ExplanationOverlay.panel(plot, Offscreen.FONTS));
         PGraphics g = Offscreen.render(new FunctionPlotView(plot, Offscreen.FONTS));
         assertFalse(anyPixel(g, KeyIdeaCurves.B_COLOUR));
         assertFalse(anyPixel(g, ExplanationPanel.CODE_COLOUR));
@@ -106,7 +106,7 @@ class ExplanationViewTest {
         while (plot.explanations().shown() != explanation) {
             plot.key('e', 0, 0);
         }
-        ExplanationPanel panel = (ExplanationPanel) ExplanationOverlay.panel(plot);
+        ExplanationPanel panel = (ExplanationPanel) ExplanationOverlay.panel(plot, Offscreen.FONTS);
         PGraphics g = Offscreen.canvas();
         g.beginDraw();
         g.background(255);

@@ -154,7 +154,7 @@ class HeaderLayoutTest {
     @Test
     void theModeLineSaysTheKeysEveryModeSharesAndFitsBesideThePicture() {
         assertTrue(Header.modeLine(2, 3, "animation").equals(
-                "mode 3 of 3 (TAB): animation   p: snap  o: open  w: page  l: lesson"),
+                "3 of 3 (TAB): animation   p: snap  o: open  w: page  l: lesson"),
                 Header.modeLine(2, 3, "animation"));
         PGraphics g = Offscreen.canvas();
         g.beginDraw();
@@ -162,6 +162,21 @@ class HeaderLayoutTest {
         for (String name : new String[] {"function plot", "curve by subdivision", "animation", "function samples"}) {
             float width = g.textWidth(Header.modeLine(3, 4, name));
             assertTrue(width <= Header.pictureLeft(Sketch.SIZE) - 2 * Header.MARGIN, name + ": " + width);
+        }
+        g.endDraw();
+    }
+
+    @Test
+    void everyModesHelpFitsItsLinesInTheBodyFaceWithNothingCut() {
+        List<Mode> modes = List.of(new FunctionPlot(Sketch.SIZE, Sketch.SIZE), new SubdivisionCurve(Sketch.SIZE, Sketch.SIZE),
+                new AnimationModel(Sketch.SIZE, Sketch.SIZE), new lagrange.samples.FunctionSamples(OpenerTest.area()));
+        PGraphics g = Offscreen.canvas();
+        g.beginDraw();
+        g.textFont(Offscreen.FONTS.text);
+        for (Mode mode : modes) {
+            for (String line : mode.help().split("\n")) {
+                assertTrue(g.textWidth(line) <= Sketch.SIZE - 2 * Header.MARGIN, mode.name() + ": " + g.textWidth(line) + ": " + line);
+            }
         }
         g.endDraw();
     }

@@ -161,17 +161,21 @@ class HeaderTest {
         assertEquals(2, rowsWithMessageColour(g, 500, 554), "the mode's message and the notice, a line each");
     }
 
-    /** How many separate runs of rows between top and bottom hold text of the message colour. */
+    /**
+     * How many lines of text of the message colour lie between top and bottom: runs of rows that
+     * hold it, apart by two blank rows or more (a thin descender's anti-aliasing can leave one
+     * blank row inside a line; lines are 16 rows apart, their letters 14 high).
+     */
     private static int rowsWithMessageColour(PGraphics g, int top, int bottom) {
         int runs = 0;
-        boolean inRun = false;
+        int blankRows = 2;
         for (int y = top; y < bottom; y++) {
             boolean found = false;
             for (int x = 10; x < 400 && !found; x++) {
                 found = Pixels.close(Offscreen.pixel(g, x, y), Header.MESSAGE_COLOUR, 40);
             }
-            runs += found && !inRun ? 1 : 0;
-            inRun = found;
+            runs += found && blankRows >= 2 ? 1 : 0;
+            blankRows = found ? 0 : blankRows + 1;
         }
         return runs;
     }

@@ -47,7 +47,7 @@ class SubdivisionCurveStatusTest {
         }
         assertFalse(view.status().contains("global"), "hidden, nothing is said");
         curve.key('g', 0, 0);
-        assertTrue(view.status().endsWith("chordal t   global swings out"), view.status());
+        assertTrue(view.status().endsWith("chordal t\nglobal swings out"), view.status());
         curve.key('g', 0, 0);
         assertFalse(view.status().contains("global"), view.status());
     }
@@ -74,8 +74,9 @@ class SubdivisionCurveStatusTest {
         }
         curve.key('u', 0, 0);
         assertTrue(g.textWidth(view.status()) <= STATUS_WIDTH, g.textWidth(view.status()) + ": " + view.status());
-        // swinging out it is longer, yet still on one line left of the picture, even with 30
-        // points at the highest level (7425 on the curve) and centripetal t, the longest name
+        // with 30 points at the highest level (7425 on the curve) and centripetal t, the longest
+        // name, it still fits one line left of the picture, and the note that the global
+        // polynomial swings out goes on the line below
         for (int i = 0; i < 24; i++) {
             click(45 + 21 * i, i % 2 == 0 ? 135 : 455);
         }
@@ -83,8 +84,10 @@ class SubdivisionCurveStatusTest {
         while (curve.levels() < lagrange.Subdivision.MAX_LEVELS) {
             curve.key('R', 0, 0);
         }
-        assertTrue(view.status().contains("30 points, 7425 on the curve   centripetal t   global swings out"), view.status());
-        assertTrue(g.textWidth(view.status()) <= STATUS_WIDTH, g.textWidth(view.status()) + ": " + view.status());
+        String[] status = view.status().split("\n");
+        assertEquals("level 8 of 8   30 points, 7425 on the curve   centripetal t", status[0]);
+        assertEquals("global swings out", status[1]);
+        assertTrue(g.textWidth(status[0]) <= STATUS_WIDTH, g.textWidth(status[0]) + ": " + status[0]);
         // the message that it swings out fits one line of the window
         assertTrue(g.textWidth(curve.message()) <= Sketch.SIZE - 2 * 10, curve.message());
         g.endDraw();
