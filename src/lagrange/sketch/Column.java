@@ -9,11 +9,11 @@ import processing.core.PGraphics;
  * Panels are stacked from the top at the column's own scale and clipped to it, so that none
  * ever reaches over the drawing.
  */
-final class Column {
+public final class Column {
 
     static final int RULE = 0xFFC0C0C0;
     /** Between the panels, and around them. */
-    static final float GAP = 8;
+    public static final float GAP = 8;
 
     private Column() {
     }

@@ -23,9 +23,9 @@ import processing.core.PGraphics;
  * turns between kept vertices that looks the same, and at a sharp turn it ends within a pixel
  * or two of the vertex, where the polyline's mitred join grew a spike.
  */
-final class CurveStroke {
+public final class CurveStroke {
 
-    static final float WEIGHT = 3;
+    public static final float WEIGHT = 3;
     /** A dash's length and its gap's, in stage units. */
     static final double DASH = 9;
     /** Curves closer than this everywhere (a tenth of a stroke) look like one. */
@@ -39,7 +39,7 @@ final class CurveStroke {
     private final DrawnVertices atPress = new DrawnVertices();
     private final double[] clipped = new double[4];
 
-    CurveStroke(Scheme scheme, int colour) {
+    public CurveStroke(Scheme scheme, int colour) {
         this.scheme = scheme;
         this.colour = colour;
     }
@@ -48,7 +48,7 @@ final class CurveStroke {
      * {@code colour} as it looks drawn with {@link #FADED_ALPHA} on white, but opaque: where the
      * curves do not cross it looks the same, and Java2D strokes an opaque colour faster.
      */
-    static int faded(int colour) {
+    public static int faded(int colour) {
         int opaque = 0xFF000000;
         for (int shift = 0; shift <= 16; shift += 8) {
             int channel = colour >> shift & 0xFF;
@@ -58,7 +58,7 @@ final class CurveStroke {
     }
 
     /** The curve in full colour; while a point is held, only the chords of it that moved since the press. */
-    void draw(PGraphics g, Curves curves) {
+    public void draw(PGraphics g, Curves curves) {
         double[][] curve = curves.points(scheme);
         current.update(curve, curves.step(scheme), curves.version(scheme));
         stroke(g, curve, current, curves.comparing(scheme) ? curves : null, colour);
@@ -69,7 +69,7 @@ final class CurveStroke {
      * uniform t is the four-point curve itself), so that both still show. Dashes of
      * {@link #DASH} units along the curve, gaps as long.
      */
-    void drawDashed(PGraphics g, Curves curves) {
+    public void drawDashed(PGraphics g, Curves curves) {
         double[][] curve = curves.points(scheme);
         g.stroke(colour);
         g.strokeWeight(WEIGHT);
@@ -95,7 +95,7 @@ final class CurveStroke {
     }
 
     /** Whether two curves lie on each other: as many points, none apart by more than {@link #SAME}. */
-    static boolean coincide(double[][] a, double[][] b) {
+    public static boolean coincide(double[][] a, double[][] b) {
         if (a.length != b.length || a.length == 0) {
             return false;
         }

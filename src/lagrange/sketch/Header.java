@@ -16,24 +16,24 @@ import processing.core.PGraphics;
  * messages and the mode's help. Every line is fitted to its room ({@link TextFit}): beside the
  * picture a line ends where the picture begins, below it a line may use the whole width.
  */
-final class Header {
+public final class Header {
 
     static final String AUTHOR_FILE = Author.AUTHOR_FILE;
     static final String PICTURE_FILE = Author.PICTURE_FILE;
-    static final int PICTURE_WIDTH = 61;
+    public static final int PICTURE_WIDTH = 61;
     static final int PICTURE_HEIGHT = 76;
     static final int PICTURE_TOP = 6;
     /** The keys that do the same in every mode, on a line of their own. */
     static final String COMMON_KEYS = "p: snap  o: open  w: page  l: lesson";
-    static final int MESSAGE_COLOUR = 0xFFB00020;
+    public static final int MESSAGE_COLOUR = 0xFFB00020;
     static final int MARGIN = 10;
     /** Baselines of the top lines: title, name, mode, and the status's three lines. */
     private static final int[] TOP_BASELINES = {21, 38, 55, 72, 89, 106};
     /** A status of one line beside the picture, and its notes (what is surprising now) below. */
     private static final int STATUS_LINES = 3;
     /** Below the last line's descenders. */
-    static final int TOP_BAND = 112;
-    static final int BOTTOM_BAND = 46;
+    public static final int TOP_BAND = 112;
+    public static final int BOTTOM_BAND = 46;
     private static final int LINE = 16;
     /** The messages' band keeps this much light space above the help band. */
     private static final int MESSAGE_GAP = 4;
@@ -61,7 +61,7 @@ final class Header {
      * The part of a window of this size that the header's bands and one message line leave
      * free, less {@code margin} on every side: where points stay whole and visible.
      */
-    static Area freeArea(int width, int height, double margin) {
+    public static Area freeArea(int width, int height, double margin) {
         return new Area(margin, TOP_BAND + margin, width - margin,
                 height - BOTTOM_BAND - LINE - MESSAGE_GAP - margin);
     }
@@ -117,7 +117,7 @@ final class Header {
      * Clips g to the drawing area between the header's bands, in stage units: what a view draws
      * never lies under the header's text, which then needs no band of its own to hide it.
      */
-    static void clipToDrawingArea(PGraphics g) {
+    public static void clipToDrawingArea(PGraphics g) {
         g.clip(0, TOP_BAND, Layout.STAGE, Layout.STAGE - TOP_BAND - BOTTOM_BAND);
     }
 

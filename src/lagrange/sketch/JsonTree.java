@@ -18,7 +18,7 @@ import processing.data.JSONObject;
  * reader never sees Processing: objects as {@link Map}, arrays as {@link List}, every number as
  * a {@link Double}, null as null; texts and booleans as they are.
  */
-final class JsonTree {
+public final class JsonTree {
 
     private JsonTree() {
     }
@@ -52,7 +52,7 @@ final class JsonTree {
     }
 
     /** The tree of a JSON text. @throws RuntimeException (Processing's) if it is not a JSON object */
-    static Object parse(String text) {
+    public static Object parse(String text) {
         return of(JSONObject.parse(text));
     }
 

@@ -7,10 +7,10 @@ import processing.core.PGraphics;
  * A point the user placed, as both point modes show it: a white disk of diameter 20, numbered;
  * the ring that marks the selected point in every mode; and a number readable on any fill.
  */
-final class NumberedDisk {
+public final class NumberedDisk {
 
-    static final float DIAMETER = 20;
-    static final int SELECTED_COLOUR = 0xFF1060FF;
+    public static final float DIAMETER = 20;
+    public static final int SELECTED_COLOUR = 0xFF1060FF;
     /** Pixels the white halo around a label reaches past its letters. */
     private static final int HALO = 1;
 
@@ -18,7 +18,7 @@ final class NumberedDisk {
     }
 
     /** The blue ring around a selected point whose disk has the given diameter. */
-    static void ring(PGraphics g, double x, double y, double diameter) {
+    public static void ring(PGraphics g, double x, double y, double diameter) {
         g.noFill();
         g.stroke(SELECTED_COLOUR);
         g.strokeWeight(3);
@@ -29,7 +29,7 @@ final class NumberedDisk {
      * A number centred at (x, y), black on a white halo, readable on any fill beneath; the font
      * must be set.
      */
-    static void label(PGraphics g, String text, double x, double y) {
+    public static void label(PGraphics g, String text, double x, double y) {
         float cx = (float) x;
         float cy = (float) y - 1;
         g.textAlign(PConstants.CENTER, PConstants.CENTER);
@@ -44,7 +44,7 @@ final class NumberedDisk {
     }
 
     /** Draws it; the font must be set. */
-    static void draw(PGraphics g, double x, double y, int number) {
+    public static void draw(PGraphics g, double x, double y, int number) {
         g.stroke(0);
         g.strokeWeight(1.5f);
         g.fill(255);

@@ -19,10 +19,10 @@ import lagrange.samples.FunctionSamples;
  * and a refusal also goes to the console (System.err), one line, for a terminal or a script.
  * Opening never writes a file.
  */
-final class Opener {
+public final class Opener {
 
     /** Which view the file opened in (-1 when it did not open), and what to tell the user. */
-    record Opened(int view, String message) {
+    public record Opened(int view, String message) {
     }
 
     /**
@@ -36,7 +36,7 @@ final class Opener {
     private final List<View> views;
     private File last;
 
-    Opener(File examples, File pictures, List<View> views) {
+    public Opener(File examples, File pictures, List<View> views) {
         this.examples = examples;
         this.pictures = pictures;
         this.views = views;
@@ -54,7 +54,7 @@ final class Opener {
     }
 
     /** Opens {@code named}, or the built-in copy of a data/ path that is not on disk. */
-    Opened open(File named) {
+    public Opened open(File named) {
         File file = DataFiles.named(named);
         String name = file.getParentFile() == null ? file.getName()
                 : file.getParentFile().getName() + "/" + file.getName();

@@ -7,7 +7,7 @@ import processing.core.PGraphics;
  * long message) and so belongs in the column beside or below the stage, never over it. A panel
  * is laid out for the width it is given, in column units.
  */
-interface Panel {
+public interface Panel {
 
     /** The height the panel needs in a column {@code width} wide; it may set g's font to measure. */
     float height(PGraphics g, float width);

@@ -18,7 +18,7 @@ import processing.core.PGraphics;
  * it, so that each frame strokes only what moved. The layer is opaque, filled with
  * the frame's background, so that copying it is a blit: it is drawn first, under everything.
  */
-final class PressLayer {
+public final class PressLayer {
 
     /** Per scheme, the press the layer shows, or -1 where it shows none. */
     private final int[] shownPresses = new int[Scheme.values().length];
@@ -35,7 +35,7 @@ final class PressLayer {
      * of compared schemes or another window size. Returns whether it drew the layer: false
      * while no point is held.
      */
-    boolean draw(PGraphics g, Curves curves, Scheme[] order, Map<Scheme, CurveStroke> strokes,
+    public boolean draw(PGraphics g, Curves curves, Scheme[] order, Map<Scheme, CurveStroke> strokes,
             Consumer<PGraphics> still) {
         boolean any = false;
         for (Scheme scheme : order) {

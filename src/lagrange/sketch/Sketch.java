@@ -10,6 +10,10 @@ import lagrange.mode.Mode;
 import lagrange.mode.Notice;
 import lagrange.page.ProjectPage;
 import lagrange.plot.FunctionPlot;
+import lagrange.sketch.animation.AnimationView;
+import lagrange.sketch.curve.SubdivisionCurveView;
+import lagrange.sketch.plot.FunctionPlotView;
+import lagrange.sketch.samples.FunctionSamplesView;
 import lagrange.window.Arguments;
 import lagrange.window.Layout;
 import processing.core.PApplet;
@@ -26,7 +30,7 @@ import processing.data.JSONObject;
 public class Sketch extends PApplet {
 
     /** The stage's side: the models', the files' and the tests' units. */
-    static final int SIZE = Layout.STAGE;
+    public static final int SIZE = Layout.STAGE;
     /** The grey level every frame starts from (white); the curve mode's press layer is filled with it too. */
     static final int BACKGROUND = 255;
 

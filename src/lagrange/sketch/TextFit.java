@@ -10,7 +10,7 @@ import processing.core.PGraphics;
  * number of lines, the last one shortened if the text goes on. So no text the sketch draws ever
  * runs past its room.
  */
-final class TextFit {
+public final class TextFit {
 
     static final String ELLIPSIS = "\u2026";
 
@@ -18,7 +18,7 @@ final class TextFit {
     }
 
     /** The text, or its longest start that fits {@code width} with an ellipsis after it. */
-    static String shorten(PGraphics g, String text, float width) {
+    public static String shorten(PGraphics g, String text, float width) {
         if (g.textWidth(text) <= width) {
             return text;
         }
@@ -34,7 +34,7 @@ final class TextFit {
      * after it), at most {@code maxLines} of them; a newline in the text starts a new line. Text
      * left over is cut with an ellipsis on the last line.
      */
-    static List<String> wrap(PGraphics g, String text, int maxLines, float... widths) {
+    public static List<String> wrap(PGraphics g, String text, int maxLines, float... widths) {
         List<String> lines = new ArrayList<>();
         String[] paragraphs = text.split("\n", -1);
         for (int p = 0; p < paragraphs.length && lines.size() < maxLines; p++) {

@@ -6,7 +6,7 @@ import processing.core.PGraphics;
 import processing.data.JSONObject;
 
 /** Draws one mode's model and tells what made the picture; it reads the model, never changes it. */
-interface View {
+public interface View {
 
     /** The model this view draws, which the window's events go to. */
     Mode mode();

@@ -8,6 +8,7 @@ import java.awt.image.BufferedImage;
 import lagrange.Subdivision;
 import lagrange.curve.Scheme;
 import lagrange.curve.SubdivisionCurve;
+import lagrange.sketch.curve.SubdivisionCurveView;
 import org.junit.jupiter.api.Test;
 import processing.data.JSONObject;
 

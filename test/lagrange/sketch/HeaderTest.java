@@ -6,8 +6,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import lagrange.plot.FunctionPlot;
 import lagrange.files.ReadProblem;
+import lagrange.plot.FunctionPlot;
+import lagrange.sketch.plot.FunctionPlotView;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import processing.awt.PGraphicsJava2D;

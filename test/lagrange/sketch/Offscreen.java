@@ -5,11 +5,11 @@ import processing.core.PApplet;
 import processing.core.PGraphics;
 
 /** Draws a view into an offscreen Java2D canvas of the window's size: no display is needed. */
-final class Offscreen {
+public final class Offscreen {
 
     /** An applet that never runs, for its loaders and as the parent of offscreen graphics. */
     static final PApplet APPLET = notRunningApplet();
-    static final Fonts FONTS = new Fonts();
+    public static final Fonts FONTS = new Fonts();
 
     private Offscreen() {
     }
@@ -31,7 +31,7 @@ final class Offscreen {
     }
 
     /** An offscreen canvas of the window's size, not yet begun. */
-    static PGraphicsJava2D canvas() {
+    public static PGraphicsJava2D canvas() {
         PGraphicsJava2D g = new PGraphicsJava2D();
         g.setParent(APPLET);
         g.setPrimary(false);
@@ -40,7 +40,7 @@ final class Offscreen {
     }
 
     /** The view drawn on white, as the window draws it before the header; pixels loaded. */
-    static PGraphics render(View view) {
+    public static PGraphics render(View view) {
         PGraphicsJava2D g = canvas();
         g.beginDraw();
         g.background(255);
@@ -54,12 +54,12 @@ final class Offscreen {
     static final Header HEADER = new Header(new java.io.File("data"), APPLET, FONTS);
 
     /** A whole frame of a window {@code width} x {@code height}, as the sketch draws it, with no message; pixels loaded. */
-    static PGraphics frame(View view, int width, int height) {
+    public static PGraphics frame(View view, int width, int height) {
         return frame(view, width, height, "", java.util.List.of());
     }
 
     /** A whole frame with these messages and lesson panels; pixels loaded. */
-    static PGraphics frame(View view, int width, int height, String messages, java.util.List<Panel> lesson) {
+    public static PGraphics frame(View view, int width, int height, String messages, java.util.List<Panel> lesson) {
         PGraphicsJava2D g = new PGraphicsJava2D();
         g.setParent(APPLET);
         g.setPrimary(false);
@@ -74,7 +74,7 @@ final class Offscreen {
     }
 
     /** The layout that {@link #frame} draws for this view and window. */
-    static lagrange.window.Layout layout(View view, int width, int height) {
+    public static lagrange.window.Layout layout(View view, int width, int height) {
         PGraphicsJava2D g = new PGraphicsJava2D();
         g.setParent(APPLET);
         g.setPrimary(false);
@@ -86,11 +86,11 @@ final class Offscreen {
         return layout;
     }
 
-    static int pixel(PGraphics g, int x, int y) {
+    public static int pixel(PGraphics g, int x, int y) {
         return g.pixels[y * g.width + x];
     }
 
-    static boolean near(PGraphics g, int x, int y, int radius, int colour) {
+    public static boolean near(PGraphics g, int x, int y, int radius, int colour) {
         return Pixels.near((px, py) -> pixel(g, px, py), g.width, g.height, x, y, radius, colour,
                 Pixels.LOSSLESS_TOLERANCE);
     }

@@ -22,13 +22,17 @@ import lagrange.curve.SubdivisionCurve;
 import lagrange.mode.Area;
 import lagrange.plot.FunctionPlot;
 import lagrange.samples.FunctionSamples;
+import lagrange.sketch.animation.AnimationView;
+import lagrange.sketch.curve.SubdivisionCurveView;
+import lagrange.sketch.plot.FunctionPlotView;
+import lagrange.sketch.samples.FunctionSamplesView;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 
 /** Opening files into the three modes: every example, the 'o' order, and every kind of bad file. */
-class OpenerTest {
+public class OpenerTest {
 
     static final Path EXAMPLES = Path.of("data", "examples");
     /** The function-samples mode's figures, which a file holds but the mode computes. */
@@ -40,13 +44,13 @@ class OpenerTest {
     final FunctionPlot plot = new FunctionPlot(Sketch.SIZE, area());
     final SubdivisionCurve curve = new SubdivisionCurve(area());
     final AnimationModel animation = AnimationView.model(Sketch.SIZE, Sketch.SIZE);
-    final FunctionSamples samples = new FunctionSamples(area());
-    final List<View> views = List.of(new FunctionPlotView(plot, Offscreen.FONTS),
+    public final FunctionSamples samples = new FunctionSamples(area());
+    public final List<View> views = List.of(new FunctionPlotView(plot, Offscreen.FONTS),
             new SubdivisionCurveView(curve, Offscreen.FONTS),
             new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE),
             new FunctionSamplesView(samples, Offscreen.FONTS));
 
-    static Area area() {
+    public static Area area() {
         return Header.freeArea(Sketch.SIZE, Sketch.SIZE, NumberedDisk.DIAMETER / 2);
     }
 

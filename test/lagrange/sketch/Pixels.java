@@ -3,17 +3,17 @@ package lagrange.sketch;
 import java.util.function.IntBinaryOperator;
 
 /** Colour checks on ARGB pixels, with room for anti-aliasing and JPEG's loss. */
-final class Pixels {
+public final class Pixels {
 
     /** JPEG at Processing's quality and anti-aliased edges move a channel by up to this much. */
-    static final int TOLERANCE = 60;
+    public static final int TOLERANCE = 60;
     /** Offscreen renders lose nothing: only a line's anti-aliased edge strays, by this much. */
-    static final int LOSSLESS_TOLERANCE = 16;
+    public static final int LOSSLESS_TOLERANCE = 16;
 
     private Pixels() {
     }
 
-    static boolean close(int argb, int expected, int tolerance) {
+    public static boolean close(int argb, int expected, int tolerance) {
         for (int shift = 0; shift <= 16; shift += 8) {
             if (Math.abs((argb >> shift & 0xFF) - (expected >> shift & 0xFF)) > tolerance) {
                 return false;

@@ -9,6 +9,8 @@ import java.util.ArrayList;
 import java.util.List;
 import lagrange.lesson.Lesson;
 import lagrange.plot.FunctionPlot;
+import lagrange.sketch.plot.FunctionPlotView;
+import lagrange.sketch.plot.PyramidPanel;
 import org.junit.jupiter.api.Test;
 import processing.awt.PGraphicsJava2D;
 import processing.core.PFont;

@@ -6,6 +6,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import lagrange.animation.AnimationModel;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.plot.FunctionPlot;
+import lagrange.sketch.animation.AnimationView;
+import lagrange.sketch.curve.SubdivisionCurveView;
+import lagrange.sketch.plot.FunctionPlotView;
 import org.junit.jupiter.api.Test;
 
 /** Each view's status line says what the issue asks the window to show. */

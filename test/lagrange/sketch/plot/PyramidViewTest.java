@@ -1,4 +1,4 @@
-package lagrange.sketch;
+package lagrange.sketch.plot;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -9,6 +9,11 @@ import lagrange.Neville;
 import lagrange.mode.Mode.Arrow;
 import lagrange.plot.FunctionPlot;
 import lagrange.plot.Pyramid;
+import lagrange.sketch.Header;
+import lagrange.sketch.NumberedDisk;
+import lagrange.sketch.Offscreen;
+import lagrange.sketch.Pixels;
+import lagrange.sketch.Sketch;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;

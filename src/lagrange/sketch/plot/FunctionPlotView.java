@@ -1,13 +1,17 @@
-package lagrange.sketch;
+package lagrange.sketch.plot;
 
 import java.util.List;
-import lagrange.files.SnapshotReader;
 import lagrange.Neville.Method;
+import lagrange.files.SnapshotReader;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
 import lagrange.plot.FunctionPlot;
 import lagrange.plot.ProbeValues;
 import lagrange.plot.Pyramid;
+import lagrange.sketch.Fonts;
+import lagrange.sketch.NumberedDisk;
+import lagrange.sketch.Panel;
+import lagrange.sketch.View;
 import lagrange.window.Layout;
 import processing.core.PConstants;
 import processing.core.PGraphics;
@@ -18,10 +22,10 @@ import processing.data.JSONObject;
  * Draws Part A: the polynomial, red when recursive and green when iterative, and its constraints;
  * with 'v', Neville's pyramid over them ({@link PyramidCurves}, {@link PyramidPanel}).
  */
-final class FunctionPlotView implements View {
+public final class FunctionPlotView implements View {
 
-    static final int RECURSIVE_COLOUR = 0xFFE00000;
-    static final int ITERATIVE_COLOUR = 0xFF00A000;
+    public static final int RECURSIVE_COLOUR = 0xFFE00000;
+    public static final int ITERATIVE_COLOUR = 0xFF00A000;
     private static final float CURVE_WEIGHT = 2.5f;
     /** Pixels a left-out sample may stray from the drawn chord: invisible under a stroke. */
     private static final double TOLERANCE = 0.25;
@@ -31,7 +35,7 @@ final class FunctionPlotView implements View {
     private final FunctionPlot plot;
     private final Fonts fonts;
 
-    FunctionPlotView(FunctionPlot plot, Fonts fonts) {
+    public FunctionPlotView(FunctionPlot plot, Fonts fonts) {
         this.plot = plot;
         this.fonts = fonts;
     }
@@ -41,7 +45,7 @@ final class FunctionPlotView implements View {
         return plot;
     }
 
-    static int colour(Method method) {
+    public static int colour(Method method) {
         return method == Method.RECURSIVE ? RECURSIVE_COLOUR : ITERATIVE_COLOUR;
     }
 

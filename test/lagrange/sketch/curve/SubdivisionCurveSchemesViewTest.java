@@ -1,4 +1,4 @@
-package lagrange.sketch;
+package lagrange.sketch.curve;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -7,6 +7,14 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import lagrange.curve.Curves;
 import lagrange.curve.Scheme;
 import lagrange.curve.SubdivisionCurve;
+import lagrange.sketch.Column;
+import lagrange.sketch.CurveStroke;
+import lagrange.sketch.Header;
+import lagrange.sketch.JsonTree;
+import lagrange.sketch.NumberedDisk;
+import lagrange.sketch.Offscreen;
+import lagrange.sketch.Pixels;
+import lagrange.sketch.Sketch;
 import org.junit.jupiter.api.Test;
 import processing.core.PGraphics;
 import processing.data.JSONObject;

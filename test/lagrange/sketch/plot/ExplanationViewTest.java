@@ -1,4 +1,4 @@
-package lagrange.sketch;
+package lagrange.sketch.plot;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -8,6 +8,12 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import lagrange.Neville;
 import lagrange.plot.Explanation;
 import lagrange.plot.FunctionPlot;
+import lagrange.sketch.Header;
+import lagrange.sketch.JsonTree;
+import lagrange.sketch.NumberedDisk;
+import lagrange.sketch.Offscreen;
+import lagrange.sketch.Pixels;
+import lagrange.sketch.Sketch;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;

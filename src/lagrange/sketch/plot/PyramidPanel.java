@@ -1,9 +1,11 @@
-package lagrange.sketch;
+package lagrange.sketch.plot;
 
 import java.awt.Font;
 import lagrange.plot.ProbeValues;
 import lagrange.plot.Pyramid;
 import lagrange.plot.ShortNumbers;
+import lagrange.sketch.Panel;
+import lagrange.sketch.TextFit;
 import processing.core.PConstants;
 import processing.core.PFont;
 import processing.core.PGraphics;
@@ -16,10 +18,10 @@ import processing.core.PGraphics;
  * column, beside or below the drawing; past {@code mostRows} rows only those around the chosen
  * level are shown, so that a band below the drawing stays low.
  */
-final class PyramidPanel implements Panel {
+public final class PyramidPanel implements Panel {
 
     /** Ten cells in a row of 400 units leave each 40: an 11-unit face fits "-0.1667" in 36. */
-    static final PFont SMALL = new PFont(new Font(Font.SANS_SERIF, Font.PLAIN, 11), true);
+    public static final PFont SMALL = new PFont(new Font(Font.SANS_SERIF, Font.PLAIN, 11), true);
     /** Rows in the column beside the drawing, where the panel has the stage's height: all of ten. */
     static final int ROWS_BESIDE = 10;
     /** Rows in the band below the drawing, which takes its height from the drawing. */

@@ -1,4 +1,4 @@
-package lagrange.sketch;
+package lagrange.sketch.animation;
 
 import java.util.List;
 import java.util.Locale;
@@ -6,6 +6,7 @@ import lagrange.animation.AnimationModel;
 import lagrange.animation.AnimationStatus;
 import lagrange.animation.Keyframe;
 import lagrange.animation.Timeline;
+import lagrange.sketch.Fonts;
 import lagrange.window.Layout;
 import processing.core.PConstants;
 import processing.core.PGraphics;

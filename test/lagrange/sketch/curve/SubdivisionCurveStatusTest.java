@@ -1,10 +1,13 @@
-package lagrange.sketch;
+package lagrange.sketch.curve;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import lagrange.curve.SubdivisionCurve;
+import lagrange.sketch.Header;
+import lagrange.sketch.Offscreen;
+import lagrange.sketch.Sketch;
 import org.junit.jupiter.api.Test;
 import processing.core.PGraphics;
 

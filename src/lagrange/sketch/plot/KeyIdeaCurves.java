@@ -1,4 +1,4 @@
-package lagrange.sketch;
+package lagrange.sketch.plot;
 
 import lagrange.plot.KeyIdea;
 import processing.core.PConstants;

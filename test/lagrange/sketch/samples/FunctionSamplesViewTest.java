@@ -1,4 +1,4 @@
-package lagrange.sketch;
+package lagrange.sketch.samples;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -11,6 +11,13 @@ import lagrange.samples.SampledFunction;
 import lagrange.samples.SampledPolynomial;
 import lagrange.samples.SamplesFrame;
 import lagrange.samples.SamplesState;
+import lagrange.sketch.NumberedDisk;
+import lagrange.sketch.Offscreen;
+import lagrange.sketch.Opener;
+import lagrange.sketch.OpenerTest;
+import lagrange.sketch.Pixels;
+import lagrange.sketch.Sketch;
+import lagrange.sketch.plot.FunctionPlotView;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;

@@ -1,4 +1,4 @@
-package lagrange.sketch;
+package lagrange.sketch.animation;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -7,6 +7,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import lagrange.animation.AnimationModel;
 import lagrange.animation.Keyframe;
+import lagrange.sketch.Offscreen;
+import lagrange.sketch.Pixels;
+import lagrange.sketch.Sketch;
 import org.junit.jupiter.api.Test;
 import processing.core.PGraphics;
 import processing.data.JSONObject;

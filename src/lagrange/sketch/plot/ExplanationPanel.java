@@ -1,4 +1,4 @@
-package lagrange.sketch;
+package lagrange.sketch.plot;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -6,6 +6,9 @@ import lagrange.plot.Explanations;
 import lagrange.plot.IterationTrace;
 import lagrange.plot.KeyIdea;
 import lagrange.plot.RecursionTrace;
+import lagrange.sketch.Fonts;
+import lagrange.sketch.Panel;
+import lagrange.sketch.TextFit;
 import processing.core.PConstants;
 import processing.core.PGraphics;
 

@@ -1,4 +1,4 @@
-package lagrange.sketch;
+package lagrange.sketch.plot;
 
 import java.awt.RenderingHints;
 import lagrange.plot.ProbeValues;
@@ -13,7 +13,7 @@ import processing.core.PGraphics;
  * each in its own shade; the level below that they blend, fainter; the probe at t*, with a dot
  * where it meets each curve, and the apex marked on the polynomial.
  */
-final class PyramidCurves {
+public final class PyramidCurves {
 
     /**
      * One shade per run of the chosen level (at most 9, for 10 points at level 1), none red,
@@ -25,13 +25,13 @@ final class PyramidCurves {
         0xFFE377C2, 0xFF9A9A00, 0xFF3949AB, 0xFFD4A017,
     };
     static final int BELOW_COLOUR = 0xFFB4B4B4;
-    static final int PROBE_COLOUR = 0xFF404040;
+    public static final int PROBE_COLOUR = 0xFF404040;
     /** Two pixels: thin beside the polynomial's 2.5, yet every column has a pixel wholly in the shade. */
     private static final float RUN_WEIGHT = 2;
     private static final float BELOW_WEIGHT = 1;
     private static final float DOT = 7;
     private static final float BELOW_DOT = 5;
-    static final float APEX_DOT = 11;
+    public static final float APEX_DOT = 11;
 
     private PyramidCurves() {
     }

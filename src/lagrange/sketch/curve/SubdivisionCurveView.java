@@ -1,16 +1,22 @@
-package lagrange.sketch;
+package lagrange.sketch.curve;
 
 import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
 import java.util.function.IntPredicate;
-import lagrange.files.SnapshotReader;
 import lagrange.Subdivision;
 import lagrange.curve.CurveSettings;
 import lagrange.curve.Curves;
 import lagrange.curve.Scheme;
 import lagrange.curve.SubdivisionCurve;
+import lagrange.files.SnapshotReader;
 import lagrange.mode.Mode;
+import lagrange.sketch.CurveStroke;
+import lagrange.sketch.Fonts;
+import lagrange.sketch.NumberedDisk;
+import lagrange.sketch.Panel;
+import lagrange.sketch.PressLayer;
+import lagrange.sketch.View;
 import processing.core.PConstants;
 import processing.core.PGraphics;
 import processing.data.JSONArray;
@@ -21,9 +27,9 @@ import processing.data.JSONObject;
  * curve of the lecture's scheme, and, when asked for, the J-spline, the Catmull-Rom curve and the
  * global polynomial in colours of their own, named in a legend.
  */
-final class SubdivisionCurveView implements View {
+public final class SubdivisionCurveView implements View {
 
-    static final int CURVE_COLOUR = 0xFF1040C0;
+    public static final int CURVE_COLOUR = 0xFF1040C0;
     static final int J_SPLINE_COLOUR = 0xFFE07800;
     static final int GLOBAL_COLOUR = 0xFF18A038;
     static final int CATMULL_ROM_COLOUR = 0xFF9C27B0;
@@ -36,7 +42,7 @@ final class SubdivisionCurveView implements View {
     private final Map<Scheme, CurveStroke> strokes = new EnumMap<>(Scheme.class);
     private final PressLayer pressLayer = new PressLayer();
 
-    SubdivisionCurveView(SubdivisionCurve curve, Fonts fonts) {
+    public SubdivisionCurveView(SubdivisionCurve curve, Fonts fonts) {
         this.curve = curve;
         this.fonts = fonts;
         for (Scheme scheme : Scheme.values()) {
@@ -44,7 +50,7 @@ final class SubdivisionCurveView implements View {
         }
     }
 
-    static int colour(Scheme scheme) {
+    public static int colour(Scheme scheme) {
         return switch (scheme) {
             case LECTURE -> CURVE_COLOUR;
             case J_SPLINE -> J_SPLINE_COLOUR;

@@ -1,4 +1,4 @@
-package lagrange.sketch;
+package lagrange.sketch.samples;
 
 import java.util.Locale;
 import lagrange.Neville.Method;

@@ -1,4 +1,4 @@
-package lagrange.sketch;
+package lagrange.sketch.samples;
 
 import lagrange.files.SnapshotReader;
 import lagrange.mode.Mode;
@@ -6,6 +6,10 @@ import lagrange.samples.FunctionSamples;
 import lagrange.samples.SampledFunction;
 import lagrange.samples.SampledPolynomial;
 import lagrange.samples.SamplesFrame;
+import lagrange.sketch.Fonts;
+import lagrange.sketch.NumberedDisk;
+import lagrange.sketch.View;
+import lagrange.sketch.plot.FunctionPlotView;
 import processing.core.PConstants;
 import processing.core.PGraphics;
 import processing.data.JSONArray;
@@ -17,7 +21,7 @@ import processing.data.JSONObject;
  * error |P - f| on a log scale; both panels with axes labelled in f's units, and everything
  * clipped to its panel.
  */
-final class FunctionSamplesView implements View {
+public final class FunctionSamplesView implements View {
 
     static final int FUNCTION_COLOUR = 0xFFA8A8A8;
     static final int AXIS_COLOUR = 0xFF707070;
@@ -28,7 +32,7 @@ final class FunctionSamplesView implements View {
     private final FunctionSamples samples;
     private final Fonts fonts;
 
-    FunctionSamplesView(FunctionSamples samples, Fonts fonts) {
+    public FunctionSamplesView(FunctionSamples samples, Fonts fonts) {
         this.samples = samples;
         this.fonts = fonts;
     }

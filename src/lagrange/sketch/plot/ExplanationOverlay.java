@@ -1,10 +1,13 @@
-package lagrange.sketch;
+package lagrange.sketch.plot;
 
 import lagrange.mode.Area;
 import lagrange.plot.Explanation;
 import lagrange.plot.Explanations;
 import lagrange.plot.FunctionPlot;
 import lagrange.plot.Pyramid;
+import lagrange.sketch.Fonts;
+import lagrange.sketch.NumberedDisk;
+import lagrange.sketch.Panel;
 import processing.core.PGraphics;
 
 /**

@@ -1,9 +1,12 @@
-package lagrange.sketch;
+package lagrange.sketch.curve;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import lagrange.curve.SubdivisionCurve;
+import lagrange.sketch.Offscreen;
+import lagrange.sketch.Pixels;
+import lagrange.sketch.Sketch;
 import org.junit.jupiter.api.Test;
 import processing.core.PGraphics;
 import processing.data.JSONObject;

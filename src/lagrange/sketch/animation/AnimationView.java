@@ -1,14 +1,18 @@
-package lagrange.sketch;
+package lagrange.sketch.animation;
 
 import java.util.List;
-import lagrange.files.SnapshotReader;
 import lagrange.animation.AnimationModel;
 import lagrange.animation.AnimationStatus;
 import lagrange.animation.Keyframe;
 import lagrange.animation.PathSamples;
 import lagrange.animation.Timeline;
+import lagrange.files.SnapshotReader;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
+import lagrange.sketch.Fonts;
+import lagrange.sketch.Header;
+import lagrange.sketch.NumberedDisk;
+import lagrange.sketch.View;
 import lagrange.window.Layout;
 import processing.core.PConstants;
 import processing.core.PGraphics;
@@ -20,12 +24,12 @@ import processing.data.JSONObject;
  * orientation, the animated disk at the current time, every keyframe's number over all of them,
  * and the timeline ({@link TimelineView}) on a band of its own.
  */
-final class AnimationView implements View {
+public final class AnimationView implements View {
 
     static final int PATH_COLOUR = 0xFFC8C8D8;
     static final int SELECTED_COLOUR = NumberedDisk.SELECTED_COLOUR;
-    static final int NOW_COLOUR = TimelineView.NOW_COLOUR;
-    static final int TIMELINE_FROM_BOTTOM = (int) Timeline.FROM_BOTTOM;
+    public static final int NOW_COLOUR = TimelineView.NOW_COLOUR;
+    public static final int TIMELINE_FROM_BOTTOM = (int) Timeline.FROM_BOTTOM;
     /** How opaque a keyframe's disk is, so that the animated disk stands out over them. */
     private static final int KEYFRAME_ALPHA = 90;
     /** The orientation mark starts this far from the centre, clear of the number written there. */
@@ -41,7 +45,7 @@ final class AnimationView implements View {
     private final int height;
 
     /** The animation drawn in a window of width x height pixels. */
-    AnimationView(AnimationModel animation, Fonts fonts, int width, int height) {
+    public AnimationView(AnimationModel animation, Fonts fonts, int width, int height) {
         this.animation = animation;
         this.fonts = fonts;
         this.width = width;
@@ -49,7 +53,7 @@ final class AnimationView implements View {
     }
 
     /** The model as the window lays it out: keyframes inside the header's free area and above the timeline's band. */
-    static AnimationModel model(int width, int height) {
+    public static AnimationModel model(int width, int height) {
         Area free = Header.freeArea(width, height, KEYFRAME_MARGIN);
         Timeline timeline = Timeline.atBottom(width, height);
         Area keyframes = new Area(free.left(), free.top(), free.right(),

@@ -1,10 +1,13 @@
-package lagrange.sketch;
+package lagrange.sketch.curve;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.ToIntFunction;
 import lagrange.curve.CurveSettings;
 import lagrange.curve.Scheme;
-import java.util.function.ToIntFunction;
+import lagrange.sketch.CurveStroke;
+import lagrange.sketch.Panel;
+import lagrange.sketch.TextFit;
 import processing.core.PConstants;
 import processing.core.PFont;
 import processing.core.PGraphics;
