@@ -91,10 +91,12 @@ final class Presenter {
         return new Opener.Opened(opened.view(), "");
     }
 
-    /** The header's line in a lesson: the page, its title and the lesson's keys. */
+    /**
+     * The header's line in a lesson: the page and the lesson's keys. The title is the caption's
+     * heading, beside or below the stage, so that the keys always have room beside the picture.
+     */
     String line() {
-        return "page " + lesson.page() + " of " + lesson.pages() + (notes.title().isEmpty() ? "" : ": " + notes.title())
-                + "    " + KEYS;
+        return "page " + lesson.page() + " of " + lesson.pages() + "    " + KEYS;
     }
 
     /** The caption's panel, with the answer when revealed, computed from what {@code mode} shows now. */

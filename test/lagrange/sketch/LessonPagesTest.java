@@ -79,7 +79,8 @@ class LessonPagesTest {
             Opener.Opened good = presenter.step(1, opener);
             assertEquals(0, good.view(), "the lesson goes on");
             assertEquals("", good.message());
-            assertTrue(presenter.line().startsWith("page 4 of 4: The key idea for n = 3"), presenter.line());
+            assertEquals("page 4 of 4    " + Presenter.KEYS, presenter.line());
+            assertEquals("The key idea for n = 3", presenter.title());
             assertEquals(-1, presenter.step(1, opener).view(), "past the last page: nothing opens");
             return null;
         }).printed();
