@@ -25,6 +25,8 @@ final class ExplanationPanel implements Panel {
     static final float LINE = 17;
     /** The title's line, in the heading's face. */
     static final float TITLE_LINE = 20;
+    /** A line of the code, in its 11-unit face; half of one sets the code apart from the lines after it. */
+    static final float CODE_LINE = 14;
     static final int CODE_COLOUR = 0xFF203060;
     static final int TEXT_COLOUR = 0xFF000000;
 
@@ -79,7 +81,11 @@ final class ExplanationPanel implements Panel {
 
     @Override
     public float height(PGraphics g, float width) {
-        return MARGIN + TITLE_LINE + LINE * (code.size() + wrapped(g, width).size()) + MARGIN;
+        return MARGIN + TITLE_LINE + codeHeight() + LINE * wrapped(g, width).size() + MARGIN;
+    }
+
+    private float codeHeight() {
+        return code.isEmpty() ? 0 : CODE_LINE * (code.size() + 0.5f);
     }
 
     /** The computed lines wrapped to the width, each with the colour of the line it came from. */
@@ -113,8 +119,9 @@ final class ExplanationPanel implements Panel {
         g.fill(CODE_COLOUR);
         for (String codeLine : code) {
             g.text(TextFit.shorten(g, codeLine, room), x + MARGIN, line);
-            line += LINE;
+            line += CODE_LINE;
         }
+        line += code.isEmpty() ? 0 : CODE_LINE / 2;
         for (Part part : wrapped(g, w)) {
             if (line + LINE > y + h) {
                 break; // a rectangle lower than height() asked for cuts the text, never spills it
