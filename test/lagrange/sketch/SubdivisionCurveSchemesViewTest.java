@@ -16,7 +16,7 @@ class SubdivisionCurveSchemesViewTest {
 
     private static final int[][] CLICKS = {{80, 470}, {150, 220}, {260, 330}, {360, 150}, {470, 300}, {540, 480}};
     /** Six points with one short edge, as the example 7-curve-uniform-loop.json: uniform t loops there. */
-    private static final int[][] SHORT_EDGE = {{100, 450}, {140, 160}, {340, 140}, {360, 165}, {470, 460}, {560, 260}};
+    private static final int[][] SHORT_EDGE = {{200, 300}, {590, 135}, {64, 319}, {76, 331}, {590, 515}, {200, 350}};
     /** Farther than this from every other curve, a curve's pixel can only be its own colour. */
     private static final double APART = 6;
 
@@ -106,7 +106,7 @@ class SubdivisionCurveSchemesViewTest {
      */
     @Test
     void theCatmullRomCurveIsDrawnInItsColourWhereItsPointsAre() {
-        SubdivisionCurve curve = curveThrough(SHORT_EDGE, "cuuRR");
+        SubdivisionCurve curve = curveThrough(SHORT_EDGE, "cuuRRR");
         PGraphics g = Offscreen.render(new SubdivisionCurveView(curve, Offscreen.FONTS));
         int[] seen = pointsInColour(g, curve, Scheme.CATMULL_ROM, SubdivisionCurveView.CATMULL_ROM_COLOUR);
         assertTrue(seen[1] > 10, "enough points apart from the lecture's curve to check: " + seen[1]);
@@ -283,10 +283,10 @@ class SubdivisionCurveSchemesViewTest {
     /** As the other curves: while a point is held, Catmull-Rom's part that did not move is faded, the rest in full colour. */
     @Test
     void whileAPointIsHeldCatmullRomShowsWhatMoved() {
-        SubdivisionCurve curve = curveThrough(SHORT_EDGE, "cuuRR");
+        SubdivisionCurve curve = curveThrough(SHORT_EDGE, "cuuRRR");
         SubdivisionCurveView view = new SubdivisionCurveView(curve, Offscreen.FONTS);
         curve.press(SHORT_EDGE[5][0], SHORT_EDGE[5][1]);
-        curve.drag(SHORT_EDGE[5][0], SHORT_EDGE[5][1] + 80);
+        curve.drag(SHORT_EDGE[5][0], SHORT_EDGE[5][1] + 150);
         PGraphics g = Offscreen.render(view);
         Curves curves = curve.curves();
         double[][] points = curves.points(Scheme.CATMULL_ROM);
