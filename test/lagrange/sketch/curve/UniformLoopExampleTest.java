@@ -1,4 +1,4 @@
-package lagrange.sketch;
+package lagrange.sketch.curve;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
@@ -11,6 +11,14 @@ import lagrange.Subdivision.Parametrization;
 import lagrange.curve.CurveSettings;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.mode.Area;
+import lagrange.sketch.CurveStroke;
+import lagrange.sketch.Header;
+import lagrange.sketch.NumberedDisk;
+import lagrange.sketch.Offscreen;
+import lagrange.sketch.Opener;
+import lagrange.sketch.OpenerTest;
+import lagrange.sketch.Sketch;
+import lagrange.sketch.View;
 import org.junit.jupiter.api.Test;
 
 /**
