@@ -18,6 +18,8 @@ final class Frame {
 
     private final Header header;
     private final Fonts fonts;
+    /** The stage's still part and header while a point is held: see {@link #drawHeld}. */
+    private final StillLayer stage = new StillLayer();
 
     Frame(Header header, Fonts fonts) {
         this.header = header;
@@ -79,6 +81,46 @@ final class Frame {
         }
     }
 
+    /**
+     * The stage of a view with a still part now (a point held in the pyramid): the still part
+     * and the header from the {@link #stage} layer, the moving part drawn over it. With a
+     * message the header is drawn over the moving part, as without the layer, since the
+     * message's band lies over the drawing. Returns false, having drawn nothing, where there is
+     * no still part or the layer cannot be copied.
+     */
+    private boolean drawHeld(PGraphics g, Content content, String messages) {
+        Object[] stillKey = content.view() instanceof StillLayer.Parts parts ? parts.stillKey() : null;
+        if (stillKey == null) {
+            return false;
+        }
+        StillLayer.Parts parts = (StillLayer.Parts) content.view();
+        boolean headerStill = messages.isEmpty();
+        View view = content.view();
+        // all the header draws from: the stage layer is drawn again whenever one of them changes
+        Object[] key = {view, stillKey, headerStill, content.index(), content.modes(), content.lessonLine(),
+            view.status(), view.statusColour(), view.mode().name(), view.mode().help()};
+        g.clip(0, 0, Layout.STAGE, Layout.STAGE);
+        boolean copied = stage.draw(g, 0, 0, Layout.STAGE, Layout.STAGE, key, layer -> {
+            Header.clipToDrawingArea(layer);
+            parts.drawStill(layer);
+            if (headerStill) {
+                layer.clip(0, 0, Layout.STAGE, Layout.STAGE);
+                header.draw(layer, content.index(), content.modes(), view, "", content.lessonLine());
+            }
+            layer.noClip();
+        });
+        if (!copied) {
+            return false;
+        }
+        Header.clipToDrawingArea(g);
+        parts.drawMoving(g);
+        if (!headerStill) {
+            g.clip(0, 0, Layout.STAGE, Layout.STAGE);
+            header.draw(g, content.index(), content.modes(), view, messages, content.lessonLine());
+        }
+        return true;
+    }
+
     /** Draws the frame into g, laid out as {@code layout} says (computed for this content, or kept from a press). */
     void draw(PGraphics g, Layout layout, Content content) {
         // one fill of the whole window, the ground of the stage and the column; the letterbox
@@ -88,12 +130,14 @@ final class Frame {
         g.pushMatrix();
         g.translate((float) layout.stageX(), (float) layout.stageY());
         g.scale((float) layout.scale());
-        Header.clipToDrawingArea(g);
-        content.view().draw(g);
-        g.clip(0, 0, Layout.STAGE, Layout.STAGE);
         boolean inStage = !layout.wide() || stageMessage(g, content);
-        header.draw(g, content.index(), content.modes(), content.view(), inStage ? content.messages() : "",
-                content.lessonLine());
+        String messages = inStage ? content.messages() : "";
+        if (!drawHeld(g, content, messages)) {
+            Header.clipToDrawingArea(g);
+            content.view().draw(g);
+            g.clip(0, 0, Layout.STAGE, Layout.STAGE);
+            header.draw(g, content.index(), content.modes(), content.view(), messages, content.lessonLine());
+        }
         g.noClip();
         g.popMatrix();
         Column.draw(g, layout, panels(g, content, layout.wide()));

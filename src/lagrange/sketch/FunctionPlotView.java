@@ -18,7 +18,7 @@ import processing.data.JSONObject;
  * Draws Part A: the polynomial, red when recursive and green when iterative, and its constraints;
  * with 'v', Neville's pyramid over them ({@link PyramidCurves}, {@link PyramidPanel}).
  */
-final class FunctionPlotView implements View {
+final class FunctionPlotView implements View, StillLayer.Parts {
 
     static final int RECURSIVE_COLOUR = 0xFFE00000;
     static final int ITERATIVE_COLOUR = 0xFF00A000;
@@ -30,6 +30,8 @@ final class FunctionPlotView implements View {
 
     private final FunctionPlot plot;
     private final Fonts fonts;
+    /** The pyramid panel's still part, kept from frame to frame: see {@link PyramidPanel}. */
+    private final StillLayer pyramidCells = new StillLayer();
 
     FunctionPlotView(FunctionPlot plot, Fonts fonts) {
         this.plot = plot;
@@ -47,10 +49,62 @@ final class FunctionPlotView implements View {
 
     @Override
     public void draw(PGraphics g) {
+        draw(g, PyramidCurves.Runs.ALL);
+    }
+
+    /**
+     * With the pyramid shown and a point selected (the one a drag moves), the level below's
+     * runs not through it are still: the key is their samples, with the level and the point.
+     */
+    @Override
+    public Object[] stillKey() {
+        Pyramid pyramid = plot.pyramid();
+        int held = plot.selected();
+        if (held < 0 || !pyramid.isShown() || !pyramid.hasPolynomial()) {
+            return null;
+        }
+        int n = plot.n();
+        int level = pyramid.level();
+        PyramidCurves.Runs still = stillRuns();
+        List<Object> key = new java.util.ArrayList<>(List.of(n, level, held));
+        // the level below is drawn from level 2 on: level 0's constants are the disks themselves
+        for (int i = 0; level >= 2 && i + level - 1 < n; i++) {
+            if (still.has(level - 1, i)) {
+                key.add(pyramid.curve(level - 1, i));
+            }
+        }
+        return key.toArray();
+    }
+
+    @Override
+    public void drawStill(PGraphics g) {
+        PyramidCurves.drawCurves(g, plot.pyramid(), plot.n(), stillRuns());
+    }
+
+    @Override
+    public void drawMoving(PGraphics g) {
+        PyramidCurves.Runs still = stillRuns();
+        draw(g, (j, i) -> !still.has(j, i));
+    }
+
+    /**
+     * The runs a layer under the rest may hold: the level below's (one grey, aliased: drawn in
+     * any order they give the same pixels) away from the selected point. The chosen level's are
+     * drawn each frame, in their order over the grey ones, so that where two cross the same one
+     * lies on top as without the layer.
+     */
+    private PyramidCurves.Runs stillRuns() {
+        int level = plot.pyramid().level();
+        PyramidCurves.Runs besides = PyramidCurves.Runs.besides(plot.selected());
+        return (j, i) -> j < level && besides.has(j, i);
+    }
+
+    /** The drawing with only the pyramid's {@code runs}: all of them, or those over a layer of the others. */
+    private void draw(PGraphics g, PyramidCurves.Runs runs) {
         Pyramid pyramid = plot.pyramid();
         boolean withPyramid = pyramid.isShown() && pyramid.hasPolynomial();
         if (withPyramid) {
-            PyramidCurves.drawCurves(g, pyramid, plot.n());
+            PyramidCurves.drawCurves(g, pyramid, plot.n(), runs);
         }
         double[] curve = plot.curve();
         if (curve != null) {
@@ -90,7 +144,7 @@ final class FunctionPlotView implements View {
         Pyramid pyramid = plot.pyramid();
         if (pyramid.isShown() && pyramid.hasPolynomial()) {
             panels.add(new PyramidPanel(pyramid.atProbe(), pyramid.level(), colour(plot.method()),
-                    beside ? PyramidPanel.ROWS_BESIDE : PyramidPanel.ROWS_BELOW));
+                    beside ? PyramidPanel.ROWS_BESIDE : PyramidPanel.ROWS_BELOW, pyramidCells));
         }
         return panels;
     }

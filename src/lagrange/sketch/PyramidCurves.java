@@ -41,8 +41,31 @@ final class PyramidCurves {
         return SHADES[i % SHADES.length];
     }
 
+    /** Which runs i..i+j of the pyramid to draw. */
+    interface Runs {
+
+        Runs ALL = (j, i) -> true;
+
+        boolean has(int j, int i);
+
+        /** The runs through constraint k: those a drag of it changes. */
+        static Runs through(int k) {
+            return (j, i) -> i <= k && k <= i + j;
+        }
+
+        /** The runs not through constraint k: those a drag of it leaves as they are. */
+        static Runs besides(int k) {
+            return (j, i) -> !through(k).has(j, i);
+        }
+    }
+
     /** The runs' curves of the chosen level and the one below; drawn under the polynomial. */
     static void drawCurves(PGraphics g, Pyramid pyramid, int n) {
+        drawCurves(g, pyramid, n, Runs.ALL);
+    }
+
+    /** Those of the curves above that are in {@code runs}, the level below first. */
+    static void drawCurves(PGraphics g, Pyramid pyramid, int n, Runs runs) {
         int level = pyramid.level();
         g.noFill();
         // thin lines need no mitre: a bevel costs Java2D less at the sharp turns of steep runs
@@ -55,14 +78,18 @@ final class PyramidCurves {
             // the pyramid's stroking time, and on a pale grey hairline its steps hardly show
             Object hint = antialiasing(g, RenderingHints.VALUE_ANTIALIAS_OFF);
             for (int i = 0; i + level - 1 < n; i++) {
-                FunctionPlotView.polyline(g, pyramid.curve(level - 1, i));
+                if (runs.has(level - 1, i)) {
+                    FunctionPlotView.polyline(g, pyramid.curve(level - 1, i));
+                }
             }
             antialiasing(g, hint);
         }
         g.strokeWeight(RUN_WEIGHT);
         for (int i = 0; i + level < n; i++) {
-            g.stroke(shade(i));
-            FunctionPlotView.polyline(g, pyramid.curve(level, i));
+            if (runs.has(level, i)) {
+                g.stroke(shade(i));
+                FunctionPlotView.polyline(g, pyramid.curve(level, i));
+            }
         }
         g.strokeJoin(PConstants.MITER);
     }

@@ -34,16 +34,31 @@ final class PyramidPanel implements Panel {
     private final int level;
     private final int methodColour;
     private final int mostRows;
+    /** Where the still part is kept between frames (the same for every frame's panel), or null. */
+    private final StillLayer still;
     /** The width {@link #lines} was measured for. */
     private float linesWidth = Float.NaN;
     private int lines;
 
+    /** What a frame draws of the entries: the still part a layer may keep, or the part that changes with the values. */
+    private enum Part { STILL, VALUES }
+
     /** The pyramid of {@code values} with {@code level} chosen, at most {@code mostRows} rows of it. */
     PyramidPanel(ProbeValues values, int level, int methodColour, int mostRows) {
+        this(values, level, methodColour, mostRows, null);
+    }
+
+    /**
+     * As above, the part that does not change with the values (the chosen level's tinted cells,
+     * and the entries' names when they have a line of their own) kept in {@code still} from
+     * frame to frame: a translucent rounded cell costs Java2D more than its text.
+     */
+    PyramidPanel(ProbeValues values, int level, int methodColour, int mostRows, StillLayer still) {
         this.values = values;
         this.level = level;
         this.methodColour = methodColour;
         this.mostRows = mostRows;
+        this.still = still;
     }
 
     /** The lowest row shown: rows lowest..lowest+rows-1 hold the chosen level and the one below. */
@@ -109,8 +124,11 @@ final class PyramidPanel implements Panel {
 
     @Override
     public void draw(PGraphics g, float left, float top, float width) {
+        int lines = cellLines(g, width);
+        if (!drawStillLayer(g, left, top, width, lines)) {
+            entries(g, left, top, width, lines, Part.STILL);
+        }
         int n = values.n();
-        float slot = (width - 2 * MARGIN) / n;
         g.textFont(SMALL);
         g.fill(0);
         g.textAlign(PConstants.LEFT, PConstants.TOP);
@@ -119,8 +137,38 @@ final class PyramidPanel implements Panel {
         g.text(TextFit.shorten(g, "s = (t* - ti) / (ti+j - ti); under each Pi its weight wi(t*), sum "
                 + ShortNumbers.decimal(values.weightSum()), width - 2 * MARGIN), left + MARGIN, top + MARGIN + LINE);
 
+        entries(g, left, top, width, lines, Part.VALUES);
+        float slot = (width - 2 * MARGIN) / n;
+        float weightsTop = top + MARGIN + 2 * LINE + rows() * rowHeight(lines);
+        g.textAlign(PConstants.CENTER, PConstants.TOP);
+        g.fill(0);
+        for (int i = 0; i < n; i++) {
+            float x = left + MARGIN + slot * (i + 0.5f);
+            // the fraction beside the name, the decimal below: each line fits its slot
+            g.text(TextFit.shorten(g, ("w" + i + " " + values.weightFraction(i)).trim(), slot), x, weightsTop);
+            g.text(TextFit.shorten(g, values.weightText(i), slot), x, weightsTop + LINE);
+        }
+    }
+
+    /**
+     * The still part copied from the layer, drawn again first if any of what it shows changed;
+     * false where it cannot be copied (then it is drawn here, each frame).
+     */
+    private boolean drawStillLayer(PGraphics g, float left, float top, float width, int lines) {
+        if (still == null) {
+            return false;
+        }
+        // all the still part is drawn from: the names and the cells' places, shades and colours
+        Object[] key = {left, top, width, values.n(), level, rows(), lines, methodColour};
+        return still.draw(g, left, top, width, height(g, width), key,
+                layer -> entries(layer, left, top, width, lines, Part.STILL));
+    }
+
+    /** The shown rows' entries, or their part {@code part}, the panel's corner at (left, top). */
+    private void entries(PGraphics g, float left, float top, float width, int lines, Part part) {
+        int n = values.n();
+        float slot = (width - 2 * MARGIN) / n;
         int rows = rows();
-        int lines = cellLines(g, width);
         g.textFont(SMALL);
         int lowest = lowestRow(n, level, rows);
         int highest = lowest + rows - 1;
@@ -130,16 +178,12 @@ final class PyramidPanel implements Panel {
             float y = rowsTop + (highest - j) * rowHeight(lines);
             for (int i = 0; i + j < n; i++) {
                 float x = left + MARGIN + slot * (i + j / 2f + 0.5f);
-                cell(g, j, i, x, y, slot, lines, textColour(j, n), j == level);
+                if (part == Part.STILL) {
+                    still(g, j, i, x, y, slot, lines, textColour(j, n), j == level);
+                } else {
+                    cell(g, j, i, x, y, slot, lines, textColour(j, n));
+                }
             }
-        }
-        float weightsTop = rowsTop + rows * rowHeight(lines);
-        g.fill(0);
-        for (int i = 0; i < n; i++) {
-            float x = left + MARGIN + slot * (i + 0.5f);
-            // the fraction beside the name, the decimal below: each line fits its slot
-            g.text(TextFit.shorten(g, ("w" + i + " " + values.weightFraction(i)).trim(), slot), x, weightsTop);
-            g.text(TextFit.shorten(g, values.weightText(i), slot), x, weightsTop + LINE);
         }
     }
 
@@ -151,8 +195,8 @@ final class PyramidPanel implements Panel {
         return j == level - 1 ? BELOW_TEXT : 0xFF000000;
     }
 
-    /** One entry, on one line or three: its name, its value at t*, and what {@link #below} says. */
-    private void cell(PGraphics g, int j, int i, float x, float y, float slot, int lines, int colour,
+    /** What of an entry does not change with the values: its tinted cell when chosen, and its name on a line of its own. */
+    private void still(PGraphics g, int j, int i, float x, float y, float slot, int lines, int colour,
             boolean chosen) {
         if (chosen) {
             int shade = PyramidCurves.shade(i);
@@ -162,6 +206,17 @@ final class PyramidPanel implements Panel {
             g.rect(x - slot / 2 + 2, y - 1, slot - 4, lines * LINE + 1, 3);
             g.noStroke();
         }
+        if (lines == 3) {
+            g.fill(colour);
+            g.text(TextFit.shorten(g, Pyramid.name(j, i), slot - 4), x, y);
+        }
+    }
+
+    /**
+     * The rest of an entry, on one line or three: its name (unless on a line of its own), its
+     * value at t*, and what {@link #below} says.
+     */
+    private void cell(PGraphics g, int j, int i, float x, float y, float slot, int lines, int colour) {
         g.fill(colour);
         if (lines < 3) {
             g.text(lines == 1 ? named(j, i) + "  " + below(j, i) : named(j, i), x, y);
@@ -170,7 +225,6 @@ final class PyramidPanel implements Panel {
             }
             return;
         }
-        g.text(TextFit.shorten(g, Pyramid.name(j, i), slot - 4), x, y);
         g.text(TextFit.shorten(g, values.valueText(j, i), slot - 4), x, y + LINE);
         g.text(TextFit.shorten(g, below(j, i), slot - 4), x, y + 2 * LINE);
     }
