@@ -89,11 +89,13 @@ final class Frame {
      * no still part or the layer cannot be copied.
      */
     private boolean drawHeld(PGraphics g, Content content, String messages) {
-        Object[] stillKey = content.view() instanceof StillLayer.Parts parts ? parts.stillKey() : null;
+        if (!(content.view() instanceof StillLayer.Parts parts)) {
+            return false;
+        }
+        Object[] stillKey = parts.stillKey();
         if (stillKey == null) {
             return false;
         }
-        StillLayer.Parts parts = (StillLayer.Parts) content.view();
         boolean headerStill = messages.isEmpty();
         View view = content.view();
         // all the header draws from: the stage layer is drawn again whenever one of them changes

@@ -160,4 +160,17 @@ class StillLayerTest {
         g.endDraw();
         assertFalse(layer.draw(new processing.core.PGraphics(), 0, 0, 10, 10, new Object[] {samples}, still));
     }
+
+    /** At a screen density of 2 a copy at the layer's resolution would blur: nothing is layered, the frame is drawn whole. */
+    @Test
+    void atADensityOfTwoNothingIsLayered() {
+        PGraphicsJava2D g = canvas(40, 40);
+        g.beginDraw();
+        g.pixelDensity = 2;
+        int[] draws = new int[1];
+        assertFalse(new StillLayer().draw(g, 0, 0, 10, 10, new Object[0], layer -> draws[0]++));
+        assertEquals(0, draws[0]);
+        g.pixelDensity = 1;
+        g.endDraw();
+    }
 }
