@@ -37,10 +37,10 @@ public final class AnimationStatus {
             return "one keyframe, standing still";
         }
         if (animation.scheme() == KeyframeBlend.Scheme.GLOBAL) {
-            return "the polynomial through " + (count == 2 ? "both keyframes" : "all " + Words.count(count, "keyframe"));
+            return "through " + (count == 2 ? "both keyframes" : "all " + Words.count(count, "keyframe"));
         }
         int used = animation.blend().support(animation.time()).size();
-        return "the polynomial through the " + Words.count(used, "keyframe") + " around t";
+        return "the " + Words.count(used, "keyframe") + " around t";
     }
 
     /** A time as the window shows it, in seconds to the hundredth. */

@@ -97,8 +97,7 @@ public final class Header {
         g.text(TextFit.shorten(g, line, lineWidth(g, 2)), MARGIN, TOP_BASELINES[2]);
         g.fill(view.statusColour());
         int first = TOP_BASELINES.length - STATUS_LINES;
-        List<String> status = TextFit.wrap(g, view.status(), STATUS_LINES, lineWidth(g, first), lineWidth(g, first + 1),
-                lineWidth(g, first + 2));
+        List<String> status = statusLines(g, view.status());
         for (int i = 0; i < status.size(); i++) {
             g.text(status.get(i), MARGIN, TOP_BASELINES[first + i]);
         }
@@ -119,6 +118,12 @@ public final class Header {
      */
     public static void clipToDrawingArea(PGraphics g) {
         g.clip(0, TOP_BAND, Layout.STAGE, Layout.STAGE - TOP_BAND - BOTTOM_BAND);
+    }
+
+    /** The status as its lines show it, each fitted to its room, in the body font that must be set. */
+    static List<String> statusLines(PGraphics g, String status) {
+        int first = TOP_BASELINES.length - STATUS_LINES;
+        return TextFit.wrap(g, status, STATUS_LINES, lineWidth(g, first), lineWidth(g, first + 1), lineWidth(g, first + 2));
     }
 
     /** Which mode is on, and the keys every mode shares. */

@@ -23,11 +23,11 @@ class AnimationStatusTest {
         model.press(100, 100);
         assertEquals("global: one keyframe, standing still   t = 0.00 s   paused   selected: 0", status(model));
         model.press(300, 300);
-        assertTrue(status(model).startsWith("global: the polynomial through both keyframes   "), status(model));
+        assertTrue(status(model).startsWith("global: through both keyframes   "), status(model));
         model.press(500, 100);
-        assertTrue(status(model).startsWith("global: the polynomial through all 3 keyframes   "), status(model));
+        assertTrue(status(model).startsWith("global: through all 3 keyframes   "), status(model));
         type(model, "g");
-        assertTrue(status(model).startsWith("local: the polynomial through the 3 keyframes around t   "),
+        assertTrue(status(model).startsWith("local: the 3 keyframes around t   "),
                 status(model));
     }
 

@@ -185,4 +185,29 @@ class HeaderLayoutTest {
         }
         g.endDraw();
     }
+
+    @Test
+    void everyModesLongestStatusShowsWholeInItsThreeLines() {
+        PGraphics g = Offscreen.canvas();
+        g.beginDraw();
+        g.textFont(Offscreen.FONTS.text);
+        AnimationModel local = new AnimationModel(Sketch.SIZE, Sketch.SIZE);
+        for (int k = 0; k < 10; k++) {
+            local.press(30 + 60 * k, k % 2 == 0 ? 120 : 500);
+            local.release();
+        }
+        local.key('g', 0, 0);
+        local.key(' ', 0, 0);
+        local.advance(8.5);
+        List<View> views = new java.util.ArrayList<>(longestStatuses().subList(0, 3));
+        views.add(new AnimationView(local, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE));
+        for (View view : views) {
+            List<String> lines = Header.statusLines(g, view.status());
+            String shown = String.join("\n", lines);
+            assertTrue(!shown.contains(TextFit.ELLIPSIS), "nothing cut: " + shown);
+            assertTrue(shown.replaceAll("\\s+", " ").equals(view.status().replaceAll("\\s+", " ")),
+                    "every word shown: " + shown + " | " + view.status());
+        }
+        g.endDraw();
+    }
 }

@@ -55,10 +55,10 @@ class StatusTest {
             animation.press(100 + 80 * k, 200 + 40 * (k % 2));
             animation.release();
         }
-        assertTrue(view.status().contains("global: the polynomial through all 5 keyframes"), view.status());
+        assertTrue(view.status().contains("global: through all 5 keyframes"), view.status());
         animation.key('g', 0, 0);
         animation.key('2', 0, 0);
-        assertTrue(view.status().contains("local: the polynomial through the 4 keyframes around t"), view.status());
+        assertTrue(view.status().contains("local: the 4 keyframes around t"), view.status());
         assertTrue(view.status().contains("t = 2.00 s   paused   selected: 2"), view.status());
         animation.key(' ', 0, 0);
         assertTrue(view.status().endsWith("playing   selected: 2"), view.status());
