@@ -88,7 +88,7 @@ class CurveSchemesWindowTest {
             if (other != scheme && model.settings().shows(other)) {
                 double[][] drawn = model.curves().points(other);
                 for (int k = 1; k < drawn.length; k++) {
-                    if (toSegment(p, drawn[k - 1], drawn[k]) < APART) {
+                    if (Geometry.toSegment(p, drawn[k - 1], drawn[k]) < APART) {
                         return false;
                     }
                 }
@@ -98,12 +98,4 @@ class CurveSchemesWindowTest {
         return true;
     }
 
-    /** The distance from p to the chord a-b, as drawn. */
-    private static double toSegment(double[] p, double[] a, double[] b) {
-        double dx = b[0] - a[0];
-        double dy = b[1] - a[1];
-        double squared = dx * dx + dy * dy;
-        double along = squared == 0 ? 0 : Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / squared));
-        return Math.hypot(p[0] - a[0] - along * dx, p[1] - a[1] - along * dy);
-    }
 }

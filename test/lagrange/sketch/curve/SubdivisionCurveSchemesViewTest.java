@@ -9,6 +9,7 @@ import lagrange.curve.Scheme;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.sketch.Column;
 import lagrange.sketch.CurveStroke;
+import lagrange.sketch.Geometry;
 import lagrange.sketch.Header;
 import lagrange.sketch.JsonTree;
 import lagrange.sketch.NumberedDisk;
@@ -88,7 +89,7 @@ class SubdivisionCurveSchemesViewTest {
             if (other != scheme && curve.settings().shows(other)) {
                 double[][] drawn = curve.curves().points(other);
                 for (int k = 1; k < drawn.length; k++) {
-                    if (toSegment(p, drawn[k - 1], drawn[k]) < APART) {
+                    if (Geometry.toSegment(p, drawn[k - 1], drawn[k]) < APART) {
                         return true;
                     }
                 }
@@ -322,7 +323,7 @@ class SubdivisionCurveSchemesViewTest {
     private static double toCurve(double[] p, double[][] curve) {
         double distance = Double.POSITIVE_INFINITY;
         for (int k = 1; k < curve.length; k++) {
-            distance = Math.min(distance, toSegment(p, curve[k - 1], curve[k]));
+            distance = Math.min(distance, Geometry.toSegment(p, curve[k - 1], curve[k]));
         }
         return distance;
     }
@@ -373,7 +374,7 @@ class SubdivisionCurveSchemesViewTest {
             double distance = Double.POSITIVE_INFINITY;
             for (double[][] drawn : curves) {
                 for (int k = 1; k < drawn.length; k++) {
-                    distance = Math.min(distance, toSegment(p, drawn[k - 1], drawn[k]));
+                    distance = Math.min(distance, Geometry.toSegment(p, drawn[k - 1], drawn[k]));
                 }
             }
             if (distance > bestDistance) {
@@ -431,12 +432,4 @@ class SubdivisionCurveSchemesViewTest {
         assertEquals(json.toString(), new SubdivisionCurveView(reopened, Offscreen.FONTS).snapshot().toString());
     }
 
-    /** The distance from p to the chord a-b, as drawn. */
-    private static double toSegment(double[] p, double[] a, double[] b) {
-        double dx = b[0] - a[0];
-        double dy = b[1] - a[1];
-        double squared = dx * dx + dy * dy;
-        double along = squared == 0 ? 0 : Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / squared));
-        return Math.hypot(p[0] - a[0] - along * dx, p[1] - a[1] - along * dy);
-    }
 }

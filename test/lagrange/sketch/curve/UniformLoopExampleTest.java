@@ -12,6 +12,7 @@ import lagrange.curve.CurveSettings;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.mode.Area;
 import lagrange.sketch.CurveStroke;
+import lagrange.sketch.Geometry;
 import lagrange.sketch.Header;
 import lagrange.sketch.NumberedDisk;
 import lagrange.sketch.Offscreen;
@@ -101,14 +102,6 @@ class UniformLoopExampleTest {
         return most;
     }
 
-    /** The distance from p to the segment a-b. */
-    private static double toSegment(double[] p, double[] a, double[] b) {
-        double dx = b[0] - a[0];
-        double dy = b[1] - a[1];
-        double squared = dx * dx + dy * dy;
-        double along = squared == 0 ? 0 : Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / squared));
-        return Math.hypot(p[0] - a[0] - along * dx, p[1] - a[1] - along * dy);
-    }
 
     @Test
     void theUniformCurveLoopsAtTheShortEdgeBigAndClearOfTheDisks() {
@@ -134,7 +127,7 @@ class UniformLoopExampleTest {
         for (int i = 0; i < curve.size(); i++) {
             double[] centre = {curve.x(i), curve.y(i)};
             for (int k = 1; k < loop.length; k++) {
-                double distance = toSegment(centre, loop[k - 1], loop[k]);
+                double distance = Geometry.toSegment(centre, loop[k - 1], loop[k]);
                 assertTrue(distance >= CLEARANCE, "the loop keeps clear of disk " + i + ": " + distance);
             }
         }
