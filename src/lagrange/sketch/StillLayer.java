@@ -117,6 +117,8 @@ public final class StillLayer {
         for (int k = 0; k < copy.length; k++) {
             if (copy[k] instanceof double[] values) {
                 copy[k] = values.clone();
+            } else if (copy[k] instanceof int[] values) {
+                copy[k] = values.clone();
             } else if (copy[k] instanceof Object[] nested) {
                 copy[k] = copy(nested);
             }
