@@ -6,7 +6,6 @@ import lagrange.mode.Area;
 import lagrange.mode.Grab;
 import lagrange.mode.Mode;
 import lagrange.mode.Placement;
-import lagrange.mode.Words;
 
 /**
  * Part A of the lecture: constraints (t, y) in window pixels that the user selects and drags, and
@@ -64,21 +63,14 @@ public final class FunctionPlot implements Mode {
      * refused state changes nothing.
      */
     public String restore(PlotState state) {
-        int used = state.n();
-        boolean nFits = used >= 1 && used <= state.constraints().size();
-        if (nFits && (state.selected() < -1 || state.selected() >= used)) {
-            return "selected is " + state.selected() + ": it must be a point in use, 0 to " + (used - 1) + ", or none";
-        }
-        if (nFits && state.pyramid().isPresent()) {
-            String refused = pyramidRefusal(state.pyramid().get(), used);
-            if (!refused.isEmpty()) {
-                return refused;
-            }
+        String refused = state.refusal(columns);
+        if (!refused.isEmpty()) {
+            return refused;
         }
         Placement placement = new Placement(constraints.area(), "constraints");
-        String refused = constraints.restore(
+        refused = constraints.restore(
                 state.constraints().stream().mapToDouble(PlotState.Constraint::t).toArray(),
-                state.constraints().stream().mapToDouble(PlotState.Constraint::y).toArray(), used, placement);
+                state.constraints().stream().mapToDouble(PlotState.Constraint::y).toArray(), state.n(), placement);
         if (refused.isEmpty()) {
             selected = state.selected();
             method = state.method();
@@ -90,21 +82,6 @@ public final class FunctionPlot implements Mode {
             curve.edited();
         }
         return refused;
-    }
-
-    /** Why the pyramid's probe or level cannot be shown over {@code used} points, or "". */
-    private String pyramidRefusal(PlotState.Pyramid saved, int used) {
-        double last = columns - 1;
-        if (!(saved.probe() >= 0 && saved.probe() <= last)) {
-            return "probe is " + Words.number(saved.probe()) + ": t* is a column of the plot, 0 to "
-                    + Words.number(last);
-        }
-        int lowest = Math.min(Pyramid.FIRST_LEVEL, used - 1);
-        if (saved.level() < lowest || saved.level() > used - 1) {
-            return "level is " + saved.level() + ": with n = " + used + " the pyramid's levels are "
-                    + (lowest == used - 1 ? "only " + lowest : lowest + " to " + (used - 1));
-        }
-        return "";
     }
 
     @Override

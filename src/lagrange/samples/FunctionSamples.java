@@ -25,8 +25,6 @@ public final class FunctionSamples implements Mode {
      * under a fifth of a frame after each drag; every node more doubles it (13: 6 ms, 14: 12 ms).
      */
     public static final int MAX_RECURSIVE_NODES = 12;
-    /** How far an opened sample may lie beyond the plot's range, relatively: round-off, not a pixel. */
-    private static final double ROUND_OFF = 1e-12;
     /** How near, in pixels, a press must be to a sample to take it. */
     static final double GRAB_RADIUS = 14;
 
@@ -167,28 +165,11 @@ public final class FunctionSamples implements Mode {
      * was refused; a refused state changes nothing.
      */
     public String restore(SamplesState state) {
-        int count = state.n();
-        if (count < MIN_NODES || count > MAX_NODES) {
-            return "n is " + count + ": this mode shows " + MIN_NODES + " to " + MAX_NODES + " nodes";
+        String refused = state.refusal();
+        if (!refused.isEmpty()) {
+            return refused;
         }
-        if (state.method() == Method.RECURSIVE && count > MAX_RECURSIVE_NODES) {
-            return "method is recursive with " + count + " nodes: the recursion draws at most " + MAX_RECURSIVE_NODES;
-        }
-        if (!state.offsets().isEmpty() && state.offsets().size() != count) {
-            return "offsets has " + state.offsets().size() + " values for " + count + " nodes: give one a node, or none";
-        }
-        double[] at = state.nodes().nodes(count, SampledFunction.A, SampledFunction.B);
-        SampledFunction f = state.function();
-        for (int i = 0; i < state.offsets().size(); i++) {
-            double value = f.at(at[i]) + state.offsets().get(i);
-            // a sample dragged to the plot's edge may land a rounding beyond it
-            double slack = ROUND_OFF * (f.high() - f.low());
-            if (!(value >= f.low() - slack && value <= f.high() + slack)) {
-                return "offsets[" + i + "] is " + state.offsets().get(i) + ": sample " + i + " would be at "
-                        + value + ", outside the plot's " + f.low() + " to " + f.high();
-            }
-        }
-        resampled(f, state.nodes(), count);
+        resampled(state.function(), state.nodes(), state.n());
         method = state.method();
         for (int i = 0; i < state.offsets().size(); i++) {
             offsets[i] = state.offsets().get(i);
