@@ -166,8 +166,6 @@ class HeaderLayoutTest {
             float width = g.textWidth(Header.modeLine(3, 4, name));
             assertTrue(width <= Header.pictureLeft(Sketch.SIZE) - 2 * Header.MARGIN, name + ": " + width);
         }
-        float lessonLine = g.textWidth("page 20 of 20    " + Presenter.KEYS);
-        assertTrue(lessonLine <= Header.pictureLeft(Sketch.SIZE) - 2 * Header.MARGIN, "a lesson's line: " + lessonLine);
         g.endDraw();
     }
 

@@ -88,6 +88,26 @@ class LessonPagesTest {
     }
 
     @Test
+    void everyPagesHeaderLineShowsWholeBesideThePicture() {
+        Presenter presenter = new Presenter(Offscreen.FONTS);
+        OpenerTest fresh = new OpenerTest();
+        Opener opener = new Opener(new File("target/none"), new File("target/none"), fresh.views);
+        processing.core.PGraphics g = Offscreen.canvas();
+        g.beginDraw();
+        g.textFont(Offscreen.FONTS.text);
+        float room = Header.pictureLeft(Sketch.SIZE) - 2 * Header.MARGIN;
+        int pages = 0;
+        for (Opener.Opened opened = presenter.start(Lesson.pagesIn(LESSON), "lesson", opener); opened.view() >= 0;
+                opened = presenter.step(1, opener)) {
+            assertTrue(g.textWidth(presenter.line()) <= room, g.textWidth(presenter.line()) + ": " + presenter.line());
+            assertTrue(presenter.line().endsWith(Presenter.KEYS), presenter.line());
+            pages++;
+        }
+        g.endDraw();
+        assertTrue(pages >= 20, "the whole lesson: " + pages);
+    }
+
+    @Test
     void pageDownAndNGoOnPageUpAndBGoBackAndNoOtherKeyDoes() {
         assertEquals(1, Presenter.direction((char) processing.core.PConstants.CODED, java.awt.event.KeyEvent.VK_PAGE_DOWN));
         assertEquals(-1, Presenter.direction((char) processing.core.PConstants.CODED, java.awt.event.KeyEvent.VK_PAGE_UP));
