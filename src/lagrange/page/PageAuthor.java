@@ -1,5 +1,7 @@
 package lagrange.page;
 
+import lagrange.files.Json;
+import lagrange.files.ReadProblem;
 import java.io.File;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -31,8 +33,8 @@ record PageAuthor(String title, String name, String email, String problem) {
         }
         Object tree;
         try {
-            tree = JsonText.parse(Files.readString(file.toPath(), StandardCharsets.UTF_8));
-        } catch (IOException | IllegalArgumentException unreadable) {
+            tree = Json.read(file);
+        } catch (ReadProblem unreadable) {
             return new PageAuthor(DEFAULT_TITLE, DEFAULT_NAME, "",
                     "data/" + FILE + " could not be read: " + unreadable.getMessage());
         }

@@ -1,5 +1,7 @@
 package lagrange.page;
 
+import lagrange.files.Json;
+import lagrange.files.ReadProblem;
 import java.io.File;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -64,9 +66,9 @@ final class SnapshotList {
                     List.of("no " + json.getName() + " beside this picture, so what it shows is unknown"), size);
         }
         try {
-            Object tree = JsonText.parse(Files.readString(json.toPath(), StandardCharsets.UTF_8));
+            Object tree = Json.read(json);
             return new Entry(name, picture, json.getName(), Caption.of(tree), size);
-        } catch (IOException | IllegalArgumentException unreadable) {
+        } catch (ReadProblem unreadable) {
             return new Entry(name, picture, json.getName(), List.of(json.getName() + " could not be read ("
                     + unreadable.getMessage() + "), so what it shows is unknown"), size);
         }

@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import lagrange.files.Json;
 import java.io.File;
 import java.util.Map;
 import lagrange.files.DataFiles;
@@ -41,7 +42,7 @@ final class Author {
         String problem = "";
         if (authorFile.isFile()) {
             try {
-                author = texts(JsonTree.read(authorFile), "title", "name", "email");
+                author = texts(Json.read(authorFile), "title", "name", "email");
             } catch (ReadProblem unreadable) {
                 problem = "data/" + AUTHOR_FILE + " could not be read: "
                         + shortened((unreadable.field().isEmpty() ? "it " : "") + unreadable.getMessage());
@@ -71,7 +72,7 @@ final class Author {
         for (String field : fields) {
             Object value = object.get(field);
             if (value != null && !(value instanceof String)) {
-                throw new ReadProblem(field, "must be text in quotes, not " + JsonTree.kind(value));
+                throw new ReadProblem(field, "must be text in quotes, not " + Json.kind(value));
             }
         }
         return object;

@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import lagrange.files.Json;
 import java.io.File;
 import java.util.List;
 import lagrange.animation.AnimationModel;
@@ -59,7 +60,7 @@ public final class Opener {
         String name = file.getParentFile() == null ? file.getName()
                 : file.getParentFile().getName() + "/" + file.getName();
         try {
-            Snapshot snapshot = SnapshotReader.read(JsonTree.read(file));
+            Snapshot snapshot = SnapshotReader.read(Json.read(file));
             int view = viewOf(snapshot);
             String refusal = restore(views.get(view).mode(), snapshot);
             if (!refusal.isEmpty()) {

@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import lagrange.files.Json;
 import java.io.File;
 import java.util.List;
 import java.util.Locale;
@@ -11,7 +12,7 @@ import lagrange.lesson.PageNotes;
 import lagrange.mode.Mode;
 import lagrange.plot.FunctionPlot;
 import lagrange.plot.ProbeValues;
-import processing.data.JSONObject;
+import lagrange.files.JsonObject;
 
 /**
  * A lesson on the window: which page is on, its notes, and what stepping does. Each step opens
@@ -81,7 +82,7 @@ final class Presenter {
             return opened;
         }
         try {
-            notes = PageNotes.read(JsonTree.read(file));
+            notes = PageNotes.read(Json.read(file));
         } catch (ReadProblem problem) {
             notes = new PageNotes(file.getName(), "", "");
             String refusal = "cannot show the caption of " + file.getName() + ": " + problem.getMessage();
@@ -144,9 +145,9 @@ final class Presenter {
     }
 
     /** What a snapshot in the lesson says of it: the page, the pages and the caption. */
-    JSONObject json() {
-        return new JSONObject().setInt("page", lesson.page()).setInt("pages", lesson.pages())
-                .setString("caption", notes.caption());
+    JsonObject json() {
+        return new JsonObject().put("page", lesson.page()).put("pages", lesson.pages())
+                .put("caption", notes.caption());
     }
 
     String title() {

@@ -17,7 +17,7 @@ import lagrange.sketch.samples.FunctionSamplesView;
 import lagrange.window.Arguments;
 import lagrange.window.Layout;
 import processing.core.PApplet;
-import processing.data.JSONObject;
+import lagrange.files.JsonObject;
 
 /**
  * The window: it hands each event to the current mode's model as plain numbers in stage units,
@@ -176,11 +176,11 @@ public class Sketch extends PApplet {
         frame.draw(g, layout, content);
         if (snapRequested) {
             snapRequested = false;
-            JSONObject data = view.snapshot();
+            JsonObject data = view.snapshot();
             if (presenter.isOn()) { // so that snapping every page gives a printable set
-                data.setJSONObject("lesson", presenter.json());
+                data.put("lesson", presenter.json());
                 if (!presenter.title().isEmpty()) {
-                    data.setString("title", presenter.title());
+                    data.put("title", presenter.title());
                 }
             }
             notice = new Notice(snapshots.snap(g, data, layout, pixelDensity), now);

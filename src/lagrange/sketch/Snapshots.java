@@ -4,7 +4,7 @@ import java.io.File;
 import lagrange.mode.PictureNumbering;
 import lagrange.window.Layout;
 import processing.core.PGraphics;
-import processing.data.JSONObject;
+import lagrange.files.JsonObject;
 
 /**
  * 'p': the window as pictures/Pnnn.jpg and the data that made it as Pnnn.json, numbered past
@@ -23,11 +23,11 @@ final class Snapshots {
      * in the picture: picture pixel = view.x + view.scale * stage unit (likewise y), in the
      * picture's own pixels, so times the screen's {@code density}. Returns what to tell the user.
      */
-    String snap(PGraphics frame, JSONObject data, Layout layout, int density) {
-        data.setJSONObject("view", new JSONObject()
-                .setDouble("x", layout.stageX() * density)
-                .setDouble("y", layout.stageY() * density)
-                .setDouble("scale", layout.scale() * density));
+    String snap(PGraphics frame, JsonObject data, Layout layout, int density) {
+        data.put("view", new JsonObject()
+                .put("x", layout.stageX() * density)
+                .put("y", layout.stageY() * density)
+                .put("scale", layout.scale() * density));
         if (!folder.isDirectory() && !folder.mkdirs() || !folder.canWrite()) {
             return "cannot snap: " + folder + " cannot be written";
         }
@@ -45,7 +45,9 @@ final class Snapshots {
         if (!frame.save(picture.getAbsolutePath()) || !picture.isFile()) {
             return "cannot snap: " + picture + " was not written";
         }
-        if (!data.save(json, null)) {
+        try {
+            java.nio.file.Files.writeString(json.toPath(), data.toString());
+        } catch (java.io.IOException | RuntimeException unwritten) {
             return "snapped " + picture.getName() + ", but " + json.getName() + " was not written";
         }
         return "snapped " + folder.getName() + "/" + picture.getName() + " and " + json.getName();

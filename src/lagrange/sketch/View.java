@@ -3,7 +3,7 @@ package lagrange.sketch;
 import java.util.List;
 import lagrange.mode.Mode;
 import processing.core.PGraphics;
-import processing.data.JSONObject;
+import lagrange.files.JsonObject;
 
 /** Draws one mode's model and tells what made the picture; it reads the model, never changes it. */
 public interface View {
@@ -31,5 +31,5 @@ public interface View {
     }
 
     /** The data that made the current picture, written beside each snapshot. */
-    JSONObject snapshot();
+    JsonObject snapshot();
 }

@@ -1,5 +1,7 @@
 package lagrange.page;
 
+import lagrange.files.Json;
+import lagrange.files.ReadProblem;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
@@ -11,7 +13,11 @@ import org.junit.jupiter.api.Test;
 class CaptionTest {
 
     private static List<String> caption(String json) {
-        return Caption.of(JsonText.parse(json));
+        try {
+            return Caption.of(Json.parse(json));
+        } catch (ReadProblem notJson) {
+            throw new AssertionError(notJson);
+        }
     }
 
     @ParameterizedTest

@@ -45,7 +45,7 @@ class PageAuthorTest {
     @Test
     void aBrokenFileIsSaid() throws IOException {
         assertEquals(new PageAuthor(PageAuthor.DEFAULT_TITLE, PageAuthor.DEFAULT_NAME, "",
-                "data/author.json could not be read: not JSON at character 9: '}' expected"), read("{\"a\": 1 2}"));
+                "data/author.json could not be read: is not valid JSON at character 9: '}' expected"), read("{\"a\": 1 2}"));
         assertEquals(new PageAuthor(PageAuthor.DEFAULT_TITLE, PageAuthor.DEFAULT_NAME, "",
                 "data/author.json is not a JSON object {...}"), read("[\"Ann\"]"));
     }

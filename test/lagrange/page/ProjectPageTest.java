@@ -97,7 +97,7 @@ class ProjectPageTest {
             String html = folder.html();
             assertTrue(html.contains("<img src=\"P003.jpg\" alt=\"Snapshot P003: no P003.json beside this picture,"
                     + " so what it shows is unknown\">"), "no size for what is no picture: " + html);
-            assertTrue(html.contains("<img src=\"P001.jpg\" alt=\"Snapshot P001: P001.json could not be read (not JSON at"
+            assertTrue(html.contains("<img src=\"P001.jpg\" alt=\"Snapshot P001: P001.json could not be read (is not valid JSON at"
                     + " character 27: the text ends too soon), so what it shows is unknown\""), html);
             assertTrue(html.contains("<a href=\"P001.json\">"), "the broken file is still linked: " + html);
             assertTrue(html.contains("<img src=\"P002.jpg\" alt=\"Snapshot P002: no P002.json beside this picture,"), html);
@@ -151,7 +151,7 @@ class ProjectPageTest {
         try (PageFolder folder = new PageFolder()) {
             folder.author("{\"name\": <b>}");
             folder.write();
-            assertTrue(folder.html().contains("<p class=\"problem\">data/author.json could not be read: not JSON at character 10:"
+            assertTrue(folder.html().contains("<p class=\"problem\">data/author.json could not be read: is not valid JSON at character 10:"
                     + " a value expected</p>"), folder.html());
         }
     }

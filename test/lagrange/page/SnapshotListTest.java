@@ -68,7 +68,7 @@ class SnapshotListTest {
             SnapshotList.Entry notAPicture = entries.get(0);
             assertNull(notAPicture.size());
             assertTrue(notAPicture.caption().get(0).startsWith("P003.json could not be read ("), notAPicture.caption().get(0));
-            assertEquals(List.of("P002.json could not be read (not JSON at character 9: the text ends too soon),"
+            assertEquals(List.of("P002.json could not be read (is not valid JSON at character 9: the text ends too soon),"
                     + " so what it shows is unknown"), entries.get(1).caption());
             assertEquals(new SnapshotList.Entry("P001", "P001.jpg", "",
                     List.of("no P001.json beside this picture, so what it shows is unknown"), new ImageSize(300, 200)),

@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import lagrange.files.Json;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -46,12 +47,12 @@ class FilesPropertiesTest {
         List<Map<?, ?>> trees = new ArrayList<>();
         try (Stream<Path> files = Files.list(OpenerTest.EXAMPLES)) {
             for (Path file : files.sorted().toList()) {
-                trees.add((Map<?, ?>) JsonTree.parse(Files.readString(file)));
+                trees.add((Map<?, ?>) Json.parse(Files.readString(file)));
             }
-        } catch (IOException unreadable) {
+        } catch (IOException | lagrange.files.ReadProblem unreadable) {
             throw new IllegalStateException(unreadable);
         }
-        new OpenerTest().views.forEach(v -> trees.add((Map<?, ?>) JsonTree.of(v.snapshot())));
+        new OpenerTest().views.forEach(v -> trees.add((Map<?, ?>) v.snapshot().tree()));
         return trees;
     }
 
@@ -162,7 +163,7 @@ class FilesPropertiesTest {
             assertEquals("", said.printed(), "an opened file prints nothing");
             View view = fresh.views.get(opened.view());
             if (written != null && !view.mode().message().contains(" moved from ")) {
-                assertSame(written, JsonTree.of(view.snapshot()), "");
+                assertSame(written, view.snapshot().tree(), "");
             }
         } finally {
             Files.delete(file);

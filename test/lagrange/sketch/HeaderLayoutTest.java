@@ -15,7 +15,7 @@ import lagrange.sketch.plot.FunctionPlotView;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import processing.core.PGraphics;
-import processing.data.JSONObject;
+import lagrange.files.JsonObject;
 
 /** Every text of the header stays in its room: never under the picture, never past the window. */
 class HeaderLayoutTest {
@@ -59,8 +59,8 @@ class HeaderLayoutTest {
                 return status;
             }
 
-            public JSONObject snapshot() {
-                return new JSONObject();
+            public JsonObject snapshot() {
+                return new JsonObject();
             }
         };
     }
@@ -117,9 +117,9 @@ class HeaderLayoutTest {
 
     @Test
     void aLongTitleNameAndStatusStayLeftOfThePictureAndInsideTheWindow() throws Exception {
-        Files.writeString(data.resolve(Header.AUTHOR_FILE), new JSONObject()
-                .setString("title", "A title far too long for one line, ".repeat(5))
-                .setString("name", "N".repeat(300)).toString());
+        Files.writeString(data.resolve(Header.AUTHOR_FILE), new JsonObject()
+                .put("title", "A title far too long for one line, ".repeat(5))
+                .put("name", "N".repeat(300)).toString());
         for (View view : longestStatuses()) {
             PGraphics g = drawHeader(view, "snapped pictures/P000.jpg and P000.json");
             int left = Header.pictureLeft(g.width);

@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import lagrange.files.Json;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -84,24 +85,12 @@ class HostileFilesTest {
     }
 
     @Test
-    void whatTheParserThrowsErrorsIncludedBecomesARefusal() throws IOException, ReadProblem {
+    void anyJsonValueIsATreeAndItsReaderSaysWhatItIsNot() throws IOException, ReadProblem {
         File file = Files.writeString(folder.resolve("f.json"), "{}").toFile();
-        assertEquals("is not valid JSON: StackOverflowError", assertThrows(ReadProblem.class,
-                () -> JsonTree.read(file, text -> {
-                    throw new StackOverflowError();
-                })).getMessage());
-        assertEquals("is not valid JSON: too deep", assertThrows(ReadProblem.class,
-                () -> JsonTree.read(file, text -> {
-                    throw new OutOfMemoryError("  too deep \n");
-                })).getMessage());
-        assertEquals("is not valid JSON: IllegalStateException", assertThrows(ReadProblem.class,
-                () -> JsonTree.read(file, text -> {
-                    throw new IllegalStateException(" ");
-                })).getMessage());
-        assertEquals("is not valid JSON: A JSONObject text must begin with '{'",
-                assertThrows(ReadProblem.class, () -> JsonTree.read(
-                        Files.writeString(folder.resolve("g.json"), "[1]").toFile())).getMessage());
-        assertEquals(java.util.Map.of(), JsonTree.read(file));
+        assertEquals(java.util.Map.of(), Json.read(file));
+        assertEquals(java.util.List.of(1.0), Json.read(Files.writeString(folder.resolve("g.json"), "[1]").toFile()));
+        assertEquals("is not valid JSON at character 7: '}' expected", assertThrows(ReadProblem.class,
+                () -> Json.read(Files.writeString(folder.resolve("h.json"), "{\"a\":1").toFile())).getMessage());
     }
 
     @Test

@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import lagrange.files.Json;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -26,7 +27,7 @@ class LessonPagesTest {
             Opener.Opened opened = new Opener(new File("target/none"), new File("target/none"), fresh.views).open(page);
             assertTrue(opened.view() >= 0, opened.message());
             assertFalse(fresh.views.get(opened.view()).mode().message().contains(" moved "), page + " opened as written");
-            PageNotes notes = PageNotes.read(JsonTree.read(page));
+            PageNotes notes = PageNotes.read(Json.read(page));
             assertFalse(notes.title().isEmpty(), page + " has a title");
             assertTrue(notes.caption().length() > 40, page + " says what to see and try");
         }

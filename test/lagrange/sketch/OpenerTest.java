@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import lagrange.files.Json;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -69,17 +70,17 @@ public class OpenerTest {
     }
 
     @Test
-    void everyExampleOpensInItsModeWithItsTitleAndEverythingItHolds() throws IOException {
+    void everyExampleOpensInItsModeWithItsTitleAndEverythingItHolds() throws IOException, lagrange.files.ReadProblem {
         List<Path> examples = examples();
         assertEquals(9, examples.size(), "the lecture's examples and Runge's two: " + examples);
         for (Path file : examples) {
-            Map<?, ?> tree = (Map<?, ?>) JsonTree.parse(Files.readString(file));
+            Map<?, ?> tree = (Map<?, ?>) Json.parse(Files.readString(file));
             Opener.Opened opened = opener(EXAMPLES, folder).open(file.toFile());
             assertEquals("opened examples/" + file.getFileName() + ": " + tree.get("title"), opened.message());
             View view = views.get(opened.view());
             assertEquals(tree.get("mode"), view.mode().name(), file.toString());
             // what the view writes now is what the file holds, all but the title
-            Map<?, ?> written = (Map<?, ?>) JsonTree.of(view.snapshot());
+            Map<?, ?> written = (Map<?, ?>) view.snapshot().tree();
             for (Object field : written.keySet()) {
                 if (DERIVED.contains(field) && tree.containsKey(field)) {
                     // computed over the plot's columns: the same, unless the stage changed its size
@@ -168,12 +169,12 @@ public class OpenerTest {
         missing file          |                                                        | does not exist
         empty file            | ''                                                     | is not valid JSON
         invalid JSON          | {"mode": "animation",                                  | is not valid JSON
-        an array, no object   | [1, 2]                                                 | is not valid JSON
+        an array, no object   | [1, 2]                                                 | is not a JSON object {...}
         unknown mode          | {"mode": "painting"}                                   | mode is "painting": the modes are
         unknown format        | {"format": 2, "mode": "animation"}                     | format is 2: this sketch reads format 1
         missing field         | {"format": 1, "mode": "curve by subdivision", "points": []} | levels is missing
         wrong-typed field     | {"mode": "curve by subdivision", "points": [], "levels": "3"} | levels is the text "3", not a number
-        NaN                   | {"mode": "curve by subdivision", "points": [{"x": NaN, "y": 1}], "levels": 3} | points[0].x is the text "NaN", not a number
+        NaN                   | {"mode": "curve by subdivision", "points": [{"x": NaN, "y": 1}], "levels": 3} | is not valid JSON at character 51: a value expected
         two constraints, one t | LECTURE [{"t": 100, "y": 200}, {"t": 100, "y": 300}]   | constraints 0 and 1 have the same t = 100
         more points than allowed | ELEVEN                                              | constraints: a plot has 1 to 10 points (keys 0-9), not 11
         off the window        | LECTURE [{"t": 100, "y": 200}, {"t": 1e6, "y": 300}]   | constraints[1] at (1000000, 300) is off the window (0..599 x 0..599)
@@ -233,8 +234,8 @@ public class OpenerTest {
     }
 
     @Test
-    void theTreeOfProcessingsJsonIsPlainJava() {
-        Object tree = JsonTree.parse("{\"a\": 1, \"b\": [2.5, null, true, \"x\", {\"c\": -3}], \"d\": 12345678901}");
+    void theTreeOfTheJsonIsPlainJava() throws lagrange.files.ReadProblem {
+        Object tree = Json.parse("{\"a\": 1, \"b\": [2.5, null, true, \"x\", {\"c\": -3}], \"d\": 12345678901}");
         assertEquals(Map.of("a", 1.0, "b", Arrays.asList(2.5, null, true, "x", Map.of("c", -3.0)),
                 "d", 12345678901.0), tree);
         assertFalse(((Map<?, ?>) tree).containsKey("e"));

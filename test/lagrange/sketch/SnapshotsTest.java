@@ -25,7 +25,7 @@ class SnapshotsTest {
 
     private final PGraphics frame = Offscreen.render(
             new FunctionPlotView(new FunctionPlot(Sketch.SIZE, Sketch.SIZE), Offscreen.FONTS));
-    private final JSONObject data = new JSONObject().setString("mode", "test").setInt("n", 5);
+    private final lagrange.files.JsonObject data = new lagrange.files.JsonObject().put("mode", "test").put("n", 5);
 
     @Test
     void snapsArePictureAndDataNumberedOnePastTheHighest() throws Exception {

@@ -16,8 +16,9 @@ import lagrange.sketch.View;
 import lagrange.window.Layout;
 import processing.core.PConstants;
 import processing.core.PGraphics;
-import processing.data.JSONArray;
-import processing.data.JSONObject;
+import java.util.ArrayList;
+import java.util.List;
+import lagrange.files.JsonObject;
 
 /**
  * Draws the animation: the faint path, each keyframe as a pale disk in its own size, colour and
@@ -125,26 +126,26 @@ public final class AnimationView implements View {
 
     /** The keyframes as the window shows them: angles in degrees; "selected" only when one is. */
     @Override
-    public JSONObject snapshot() {
-        JSONArray keyframes = new JSONArray();
+    public JsonObject snapshot() {
+        List<Object> keyframes = new ArrayList<>();
         for (Keyframe k : animation.keyframes()) {
-            keyframes.append(new JSONObject()
-                    .setDouble("time", k.time())
-                    .setDouble("x", k.x())
-                    .setDouble("y", k.y())
-                    .setDouble("radius", k.radius())
-                    .setDouble("red", k.red())
-                    .setDouble("green", k.green())
-                    .setDouble("blue", k.blue())
-                    .setDouble("angleRadians", k.angle()));
+            keyframes.add(new JsonObject()
+                    .put("time", k.time())
+                    .put("x", k.x())
+                    .put("y", k.y())
+                    .put("radius", k.radius())
+                    .put("red", k.red())
+                    .put("green", k.green())
+                    .put("blue", k.blue())
+                    .put("angleRadians", k.angle()));
         }
-        JSONObject json = new JSONObject()
-                .setInt("format", SnapshotReader.FORMAT)
-                .setString("mode", animation.name())
-                .setString("scheme", animation.scheme().label())
-                .setDouble("time", animation.time())
-                .setBoolean("playing", animation.isPlaying())
-                .setJSONArray("keyframes", keyframes);
-        return animation.selected() >= 0 ? json.setInt("selected", animation.selected()) : json;
+        JsonObject json = new JsonObject()
+                .put("format", SnapshotReader.FORMAT)
+                .put("mode", animation.name())
+                .put("scheme", animation.scheme().label())
+                .put("time", animation.time())
+                .put("playing", animation.isPlaying())
+                .put("keyframes", keyframes);
+        return animation.selected() >= 0 ? json.put("selected", animation.selected()) : json;
     }
 }

@@ -19,8 +19,9 @@ import lagrange.sketch.PressLayer;
 import lagrange.sketch.View;
 import processing.core.PConstants;
 import processing.core.PGraphics;
-import processing.data.JSONArray;
-import processing.data.JSONObject;
+import java.util.ArrayList;
+import java.util.List;
+import lagrange.files.JsonObject;
 
 /**
  * Draws Part B: the clicked points as numbered disks, their thin control polygon, the thick
@@ -150,24 +151,24 @@ public final class SubdivisionCurveView implements View {
     }
 
     @Override
-    public JSONObject snapshot() {
-        JSONArray points = new JSONArray();
+    public JsonObject snapshot() {
+        List<Object> points = new ArrayList<>();
         for (int i = 0; i < curve.size(); i++) {
-            points.append(new JSONObject().setDouble("x", curve.x(i)).setDouble("y", curve.y(i)));
+            points.add(new JsonObject().put("x", curve.x(i)).put("y", curve.y(i)));
         }
         CurveSettings settings = curve.settings();
-        JSONObject json = new JSONObject()
-                .setInt("format", SnapshotReader.FORMAT)
-                .setString("mode", curve.name())
-                .setJSONArray("points", points)
-                .setInt("levels", curve.levels())
-                .setString("parametrization", CurveSettings.name(settings.parametrization()))
-                .setJSONObject("jSpline", new JSONObject()
-                        .setBoolean("shown", settings.shows(Scheme.J_SPLINE))
-                        .setDouble("s", settings.s()))
-                .setBoolean("global", settings.shows(Scheme.GLOBAL));
+        JsonObject json = new JsonObject()
+                .put("format", SnapshotReader.FORMAT)
+                .put("mode", curve.name())
+                .put("points", points)
+                .put("levels", curve.levels())
+                .put("parametrization", CurveSettings.name(settings.parametrization()))
+                .put("jSpline", new JsonObject()
+                        .put("shown", settings.shows(Scheme.J_SPLINE))
+                        .put("s", settings.s()))
+                .put("global", settings.shows(Scheme.GLOBAL));
         if (settings.shows(Scheme.CATMULL_ROM)) {
-            json.setBoolean("catmullRom", true);
+            json.put("catmullRom", true);
         }
         return json;
     }

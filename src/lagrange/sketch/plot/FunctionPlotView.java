@@ -16,8 +16,9 @@ import lagrange.sketch.View;
 import lagrange.window.Layout;
 import processing.core.PConstants;
 import processing.core.PGraphics;
-import processing.data.JSONArray;
-import processing.data.JSONObject;
+import java.util.ArrayList;
+import java.util.List;
+import lagrange.files.JsonObject;
 
 /**
  * Draws Part A: the polynomial, red when recursive and green when iterative, and its constraints;
@@ -224,46 +225,46 @@ public final class FunctionPlotView implements View, StillLayer.Parts {
 
     /** The constraints, n, the selection (absent when none) and the method; with the pyramid, its values. */
     @Override
-    public JSONObject snapshot() {
-        JSONArray constraints = new JSONArray();
+    public JsonObject snapshot() {
+        List<Object> constraints = new ArrayList<>();
         for (int i = 0; i < plot.count(); i++) {
-            constraints.append(new JSONObject().setDouble("t", plot.t(i)).setDouble("y", plot.y(i)));
+            constraints.add(new JsonObject().put("t", plot.t(i)).put("y", plot.y(i)));
         }
-        JSONObject json = new JSONObject()
-                .setInt("format", SnapshotReader.FORMAT)
-                .setString("mode", plot.name())
-                .setJSONArray("constraints", constraints)
-                .setInt("n", plot.n())
-                .setString("method", plot.method().label());
+        JsonObject json = new JsonObject()
+                .put("format", SnapshotReader.FORMAT)
+                .put("mode", plot.name())
+                .put("constraints", constraints)
+                .put("n", plot.n())
+                .put("method", plot.method().label());
         if (plot.selected() >= 0) {
-            json.setInt("selected", plot.selected());
+            json.put("selected", plot.selected());
         }
         if (plot.explanations().shown() != lagrange.plot.Explanation.OFF) {
-            json.setString("explain", plot.explanations().shown().label());
+            json.put("explain", plot.explanations().shown().label());
         }
         Pyramid pyramid = plot.pyramid();
         if (pyramid.isShown()) {
-            json.setDouble("probe", pyramid.probe()).setInt("level", pyramid.level());
+            json.put("probe", pyramid.probe()).put("level", pyramid.level());
             if (pyramid.hasPolynomial()) {
                 ProbeValues values = pyramid.atProbe();
-                JSONArray tableau = new JSONArray();
-                JSONArray weights = new JSONArray();
+                List<Object> tableau = new ArrayList<>();
+                List<Object> weights = new ArrayList<>();
                 for (double[] row : values.tableau()) {
-                    tableau.append(doubles(row));
+                    tableau.add(doubles(row));
                 }
                 for (int i = 0; i < values.n(); i++) {
-                    weights.append(values.weight(i));
+                    weights.add(values.weight(i));
                 }
-                json.setJSONArray("tableau", tableau).setJSONArray("weights", weights);
+                json.put("tableau", tableau).put("weights", weights);
             }
         }
         return json;
     }
 
-    private static JSONArray doubles(double[] row) {
-        JSONArray array = new JSONArray();
+    private static List<Object> doubles(double[] row) {
+        List<Object> array = new ArrayList<>();
         for (double v : row) {
-            array.append(v);
+            array.add(v);
         }
         return array;
     }

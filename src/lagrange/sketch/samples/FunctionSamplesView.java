@@ -12,8 +12,9 @@ import lagrange.sketch.View;
 import lagrange.sketch.plot.FunctionPlotView;
 import processing.core.PConstants;
 import processing.core.PGraphics;
-import processing.data.JSONArray;
-import processing.data.JSONObject;
+import java.util.ArrayList;
+import java.util.List;
+import lagrange.files.JsonObject;
 
 /**
  * Draws the function-samples mode: f faint over [-1, 1], the samples as disks, the polynomial
@@ -125,22 +126,22 @@ public final class FunctionSamplesView implements View {
 
     /** The function, node set, n, method, the offsets when a sample is dragged, and the derived figures. */
     @Override
-    public JSONObject snapshot() {
+    public JsonObject snapshot() {
         SampledPolynomial p = samples.polynomial();
-        JSONObject json = new JSONObject()
-                .setInt("format", SnapshotReader.FORMAT)
-                .setString("mode", samples.name())
-                .setString("function", samples.function().label())
-                .setString("nodes", samples.nodeSet().label())
-                .setInt("n", samples.n())
-                .setString("method", samples.method().label());
+        JsonObject json = new JsonObject()
+                .put("format", SnapshotReader.FORMAT)
+                .put("mode", samples.name())
+                .put("function", samples.function().label())
+                .put("nodes", samples.nodeSet().label())
+                .put("n", samples.n())
+                .put("method", samples.method().label());
         if (samples.hasOffsets()) {
-            JSONArray offsets = new JSONArray();
+            List<Object> offsets = new ArrayList<>();
             for (int i = 0; i < samples.n(); i++) {
-                offsets.append(samples.offset(i));
+                offsets.add(samples.offset(i));
             }
-            json.setJSONArray("offsets", offsets);
+            json.put("offsets", offsets);
         }
-        return json.setDouble("maxError", p.maxError()).setDouble("lebesgue", p.lebesgue());
+        return json.put("maxError", p.maxError()).put("lebesgue", p.lebesgue());
     }
 }

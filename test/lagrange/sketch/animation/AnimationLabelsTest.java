@@ -86,12 +86,12 @@ class AnimationLabelsTest {
     void theSnapshotNamesTheAngleUnitAndGivesNoSelectionAsAbsent() {
         AnimationModel animation = fourInARow();
         AnimationView view = new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE);
-        JSONObject json = view.snapshot();
+        JSONObject json = JSONObject.parse(view.snapshot().toString());
         assertEquals(3, json.getInt("selected"));
         // radians, named so, that a reopened file has the very same bits (degrees would round)
         assertEquals(Math.PI / 2, json.getJSONArray("keyframes").getJSONObject(2).getDouble("angleRadians"), 1e-15,
                 "keyframe 2 is turned 2 x 45 degrees");
         animation.key('\b', 0, 0);
-        assertFalse(view.snapshot().hasKey("selected"), view.snapshot().toString());
+        assertFalse(JSONObject.parse(view.snapshot().toString()).hasKey("selected"), view.snapshot().toString());
     }
 }

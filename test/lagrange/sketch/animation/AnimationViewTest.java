@@ -97,7 +97,7 @@ class AnimationViewTest {
     @Test
     void theSnapshotHoldsTheKeyframes() {
         AnimationModel animation = playedToOneAndAHalfSeconds();
-        JSONObject json = new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE).snapshot();
+        JSONObject json = JSONObject.parse(new AnimationView(animation, Offscreen.FONTS, Sketch.SIZE, Sketch.SIZE).snapshot().toString());
         assertEquals("animation", json.getString("mode"));
         assertEquals("global", json.getString("scheme"));
         assertEquals(1.5, json.getDouble("time"), 1e-12);

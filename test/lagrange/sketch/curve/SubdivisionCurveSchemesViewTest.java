@@ -11,7 +11,7 @@ import lagrange.sketch.Column;
 import lagrange.sketch.CurveStroke;
 import lagrange.sketch.Geometry;
 import lagrange.sketch.Header;
-import lagrange.sketch.JsonTree;
+import lagrange.files.Json;
 import lagrange.sketch.NumberedDisk;
 import lagrange.sketch.Offscreen;
 import lagrange.sketch.Pixels;
@@ -400,32 +400,32 @@ class SubdivisionCurveSchemesViewTest {
     @Test
     void theSnapshotHoldsTheSchemes() {
         SubdivisionCurve curve = curveThrough(CLICKS, "uj]");
-        JSONObject json = new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot();
+        JSONObject json = JSONObject.parse(new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot().toString());
         assertEquals("centripetal", json.getString("parametrization"));
         assertTrue(json.getJSONObject("jSpline").getBoolean("shown"));
         assertEquals(0.75, json.getJSONObject("jSpline").getDouble("s"));
         assertFalse(json.getBoolean("global"));
         assertFalse(json.hasKey("catmullRom"), "hidden: absent");
         curve.key('c', 0, 0);
-        assertTrue(new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot().getBoolean("catmullRom"), "shown: true");
+        assertTrue(JSONObject.parse(new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot().toString()).getBoolean("catmullRom"), "shown: true");
         curve.key('u', 0, 0);
         curve.key('j', 0, 0);
         curve.key('g', 0, 0);
-        json = new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot();
+        json = JSONObject.parse(new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot().toString());
         assertEquals("uniform", json.getString("parametrization"));
         assertFalse(json.getJSONObject("jSpline").getBoolean("shown"));
         assertTrue(json.getBoolean("global"));
         curve.key('u', 0, 0);
-        assertEquals("chordal", new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot().getString("parametrization"));
+        assertEquals("chordal", JSONObject.parse(new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot().toString()).getString("parametrization"));
     }
 
     /** Snapped, read back and restored: Catmull-Rom shown again, and the same JSON. */
     @Test
     void catmullRomComesBackFromItsSnapshot() throws lagrange.files.ReadProblem {
         SubdivisionCurve curve = curveThrough(CLICKS, "c");
-        JSONObject json = new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot();
+        lagrange.files.JsonObject json = new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot();
         lagrange.files.Snapshot.Curve read = (lagrange.files.Snapshot.Curve) lagrange.files.SnapshotReader.read(
-                JsonTree.parse(json.toString()));
+                Json.parse(json.toString()));
         SubdivisionCurve reopened = curveThrough(new int[0][], "");
         assertEquals("", reopened.restore(read.state()));
         assertTrue(reopened.settings().shows(Scheme.CATMULL_ROM));

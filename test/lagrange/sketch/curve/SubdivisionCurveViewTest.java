@@ -70,7 +70,7 @@ class SubdivisionCurveViewTest {
     void theSnapshotHoldsThePointsAndTheLevel() {
         SubdivisionCurve curve = curveThrough(CLICKS);
         curve.key('R', 0, 0);
-        JSONObject json = new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot();
+        JSONObject json = JSONObject.parse(new SubdivisionCurveView(curve, Offscreen.FONTS).snapshot().toString());
         assertEquals("curve by subdivision", json.getString("mode"));
         assertEquals(4, json.getInt("levels"));
         assertEquals(5, json.getJSONArray("points").size());

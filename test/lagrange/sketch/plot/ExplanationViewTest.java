@@ -9,7 +9,7 @@ import lagrange.Neville;
 import lagrange.plot.Explanation;
 import lagrange.plot.FunctionPlot;
 import lagrange.sketch.Header;
-import lagrange.sketch.JsonTree;
+import lagrange.files.Json;
 import lagrange.sketch.NumberedDisk;
 import lagrange.sketch.Offscreen;
 import lagrange.sketch.Pixels;
@@ -156,23 +156,23 @@ class ExplanationViewTest {
     void theSnapshotSaysWhichExplanationIsShown() {
         FunctionPlot plot = threePoints("");
         FunctionPlotView view = new FunctionPlotView(plot, Offscreen.FONTS);
-        assertFalse(view.snapshot().hasKey("explain"));
+        assertFalse(JSONObject.parse(view.snapshot().toString()).hasKey("explain"));
         String[] expected = {"key idea", "uniqueness", "recursive", "iterative"};
         for (String label : expected) {
             plot.key('e', 0, 0);
-            assertEquals(label, view.snapshot().getString("explain"));
+            assertEquals(label, JSONObject.parse(view.snapshot().toString()).getString("explain"));
         }
         plot.key('E', 0, 0);
-        assertFalse(view.snapshot().hasKey("explain"), "E acts as e: off again");
+        assertFalse(JSONObject.parse(view.snapshot().toString()).hasKey("explain"), "E acts as e: off again");
     }
 
     /** Snapped, read back and restored: the same explanation, and the same JSON again. */
     @Test
     void theExplanationComesBackFromItsSnapshot() throws lagrange.files.ReadProblem {
         FunctionPlot plot = threePoints("eee");
-        JSONObject json = new FunctionPlotView(plot, Offscreen.FONTS).snapshot();
+        lagrange.files.JsonObject json = new FunctionPlotView(plot, Offscreen.FONTS).snapshot();
         lagrange.files.Snapshot.Plot read = (lagrange.files.Snapshot.Plot) lagrange.files.SnapshotReader.read(
-                JsonTree.parse(json.toString()));
+                Json.parse(json.toString()));
         FunctionPlot reopened = threePoints("");
         assertEquals("", reopened.restore(read.state()));
         assertEquals(Explanation.RECURSIVE, reopened.explanations().shown());

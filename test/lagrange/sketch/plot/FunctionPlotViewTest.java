@@ -93,7 +93,7 @@ class FunctionPlotViewTest {
         FunctionPlot plot = new FunctionPlot(Sketch.SIZE, Sketch.SIZE);
         plot.key(',', 0, 0);
         plot.key('i', 0, 0);
-        JSONObject json = new FunctionPlotView(plot, Offscreen.FONTS).snapshot();
+        JSONObject json = JSONObject.parse(new FunctionPlotView(plot, Offscreen.FONTS).snapshot().toString());
         assertEquals("function plot", json.getString("mode"));
         assertEquals(4, json.getInt("n"));
         assertEquals("iterative", json.getString("method"));

@@ -143,7 +143,7 @@ class PyramidViewTest {
     void theSnapshotHoldsProbeLevelTableauAndWeightsWhenShown() {
         FunctionPlot plot = shown(2);
         plot.arrow(Arrow.LEFT);
-        JSONObject json = new FunctionPlotView(plot, Offscreen.FONTS).snapshot();
+        JSONObject json = JSONObject.parse(new FunctionPlotView(plot, Offscreen.FONTS).snapshot().toString());
         assertEquals(299, json.getDouble("probe"));
         assertEquals(2, json.getInt("level"));
         double[][] tableau = Neville.tableau(TS, YS, 299);
@@ -164,12 +164,12 @@ class PyramidViewTest {
     @Test
     void theSnapshotHasNoPyramidWhenHiddenAndNoSelectionWhenNone() {
         FunctionPlot plot = new FunctionPlot(Sketch.SIZE, Sketch.SIZE);
-        JSONObject json = new FunctionPlotView(plot, Offscreen.FONTS).snapshot();
+        JSONObject json = JSONObject.parse(new FunctionPlotView(plot, Offscreen.FONTS).snapshot().toString());
         for (String key : new String[] {"probe", "level", "tableau", "weights", "selected"}) {
             assertFalse(json.hasKey(key), key);
         }
         plot.key('3', 0, 0);
-        assertEquals(3, new FunctionPlotView(plot, Offscreen.FONTS).snapshot().getInt("selected"));
+        assertEquals(3, JSONObject.parse(new FunctionPlotView(plot, Offscreen.FONTS).snapshot().toString()).getInt("selected"));
     }
 
     @Test
@@ -181,7 +181,7 @@ class PyramidViewTest {
         PGraphics g = Offscreen.render(view);
         assertTrue(Pixels.close(Offscreen.pixel(g, 300, (int) plot.area().top() + 30), PyramidCurves.PROBE_COLOUR, Pixels.LOSSLESS_TOLERANCE));
         assertNull(plot.curve());
-        assertFalse(view.snapshot().hasKey("tableau"));
-        assertEquals(300, view.snapshot().getDouble("probe"));
+        assertFalse(JSONObject.parse(view.snapshot().toString()).hasKey("tableau"));
+        assertEquals(300, JSONObject.parse(view.snapshot().toString()).getDouble("probe"));
     }
 }

@@ -135,7 +135,7 @@ class FunctionSamplesViewTest {
         samples.press(x, y);
         samples.drag(x, y - 25);
         samples.release();
-        JSONObject json = saved.views.get(3).snapshot();
+        JSONObject json = JSONObject.parse(saved.views.get(3).snapshot().toString());
         assertEquals("function samples", json.getString("mode"));
         assertEquals("abs", json.getString("function"));
         assertEquals("chebyshev", json.getString("nodes"));
@@ -153,12 +153,12 @@ class FunctionSamplesViewTest {
             Opener.Opened opened = new Opener(file.getParent().resolve("none").toFile(),
                     file.getParent().resolve("none").toFile(), reopened.views).open(file.toFile());
             assertEquals(3, opened.view(), opened.message());
-            assertEquals(json.toString(), reopened.views.get(3).snapshot().toString());
+            assertEquals(saved.views.get(3).snapshot().toString(), reopened.views.get(3).snapshot().toString());
         } finally {
             java.nio.file.Files.delete(file);
         }
         assertFalse(new FunctionSamplesView(mode(SampledFunction.RUNGE, NodeSet.EQUISPACED, 11), Offscreen.FONTS)
-                .snapshot().hasKey("offsets"), "no offsets when no sample is dragged");
+                .snapshot().has("offsets"), "no offsets when no sample is dragged");
     }
 
     private static boolean awayFromSamples(SamplesFrame frame, SampledPolynomial p, int x, int pixels) {

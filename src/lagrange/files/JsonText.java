@@ -1,4 +1,4 @@
-package lagrange.page;
+package lagrange.files;
 
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -180,6 +180,6 @@ final class JsonText {
     }
 
     private IllegalArgumentException problem(String what) {
-        return new IllegalArgumentException("not JSON at character " + (at + 1) + ": " + what);
+        return new IllegalArgumentException("at character " + (at + 1) + ": " + what);
     }
 }

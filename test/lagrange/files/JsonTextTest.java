@@ -1,4 +1,4 @@
-package lagrange.page;
+package lagrange.files;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
@@ -94,13 +94,13 @@ class JsonTextTest {
     })
     void saysWhereTheTextStopsBeingJson(String text, int character, String why) {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> JsonText.parse(text));
-        assertEquals("not JSON at character " + character + ": " + why, e.getMessage());
+        assertEquals("at character " + character + ": " + why, e.getMessage());
     }
 
     @Test
     void refusesAControlCharacterInAString() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> JsonText.parse("\"a\nb\""));
-        assertEquals("not JSON at character 3: a control character in a string", e.getMessage());
+        assertEquals("at character 3: a control character in a string", e.getMessage());
         assertEquals(" ", JsonText.parse("\" \""), "a space is no control character");
     }
 
