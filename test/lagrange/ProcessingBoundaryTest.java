@@ -10,7 +10,7 @@ import java.util.List;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 
-/** Only src/lagrange/sketch/ and the folders in it import Processing: every model is plain Java. */
+/** Only src/lagrange/sketch/ imports Processing or AWT: every model and every view is plain Java. */
 class ProcessingBoundaryTest {
 
     private static final Path SOURCES = Path.of("src", "lagrange");
@@ -23,7 +23,24 @@ class ProcessingBoundaryTest {
     }
 
     private static boolean importsProcessing(Path file) throws IOException {
-        return Files.readAllLines(file).stream().anyMatch(line -> line.startsWith("import processing."));
+        return Files.readAllLines(file).stream().anyMatch(line -> line.startsWith("import processing.")
+                || line.startsWith("import java.awt.") || line.startsWith("import javax.swing."));
+    }
+
+    /** The views draw on the project's canvas: the shell is the PApplet, its adapter and little more. */
+    @Test
+    void theShellIsSmallAndOnlyThePageReadsPicturesWithImageIo() throws IOException {
+        List<Path> shell = javaFiles().stream().filter(f -> f.startsWith(SHELL)).toList();
+        assertTrue(shell.size() <= 8 && shell.size() >= 2, "the Processing shell: " + shell);
+        List<Path> imageIo = javaFiles().stream().filter(f -> !f.startsWith(SHELL) && !f.startsWith(SOURCES.resolve("page")))
+                .filter(f -> {
+                    try {
+                        return Files.readString(f).contains("import javax.imageio");
+                    } catch (IOException e) {
+                        throw new java.io.UncheckedIOException(e);
+                    }
+                }).toList();
+        assertEquals(List.of(), imageIo);
     }
 
     @Test

@@ -50,11 +50,32 @@ public interface Canvas {
         fill(argb(colour) & 0x00FFFFFF | (alpha & 0xFF) << 24);
     }
 
+    /**
+     * The colour of red, green and blue from 0 to 255, and alpha, as Processing makes it: each
+     * clamped to 0..255 and truncated to a whole level.
+     */
+    default void fill(float red, float green, float blue, float alpha) {
+        fill(level(alpha) << 24 | level(red) << 16 | level(green) << 8 | level(blue));
+    }
+
+    /** A level 0..255 as Processing takes it from a float: clamped, then 255 times its fraction, truncated. */
+    private static int level(float value) {
+        float fraction = Math.max(0, Math.min(255, value)) / 255f;
+        return (int) (255 * fraction);
+    }
+
     void noFill();
 
     void stroke(int colour);
 
     void noStroke();
+
+    /**
+     * Whether lines are antialiased (the default) or drawn aliased, which a surface may do
+     * faster: for faint hairlines, where the steps hardly show. A surface may ignore it.
+     */
+    default void antialiasing(boolean on) {
+    }
 
     /** The stroke's width in canvas units. */
     void strokeWeight(float weight);
@@ -69,6 +90,23 @@ public interface Canvas {
 
     /** The rectangle from corner (x, y), {@code width} by {@code height}. */
     void rect(float x, float y, float width, float height);
+
+    /**
+     * The rectangle with its corners rounded to {@code radius}; by default as a polygon of
+     * quarter circles, eight chords each, which a surface may draw natively.
+     */
+    default void rect(float x, float y, float width, float height, float radius) {
+        float r = Math.max(0, Math.min(radius, Math.min(width, height) / 2));
+        float[][] centres = {{x + width - r, y + r}, {x + width - r, y + height - r}, {x + r, y + height - r}, {x + r, y + r}};
+        beginShape();
+        for (int corner = 0; corner < 4; corner++) {
+            for (int step = 0; step <= 8; step++) {
+                double angle = Math.PI / 2 * (corner - 1 + step / 8.0);
+                vertex(centres[corner][0] + r * (float) Math.cos(angle), centres[corner][1] + r * (float) Math.sin(angle));
+            }
+        }
+        endShape(CLOSE);
+    }
 
     /** The ellipse centred at (x, y), {@code width} by {@code height}. */
     void ellipse(float x, float y, float width, float height);

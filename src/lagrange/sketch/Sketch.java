@@ -10,10 +10,17 @@ import lagrange.mode.Mode;
 import lagrange.mode.Notice;
 import lagrange.page.ProjectPage;
 import lagrange.plot.FunctionPlot;
-import lagrange.sketch.animation.AnimationView;
-import lagrange.sketch.curve.SubdivisionCurveView;
-import lagrange.sketch.plot.FunctionPlotView;
-import lagrange.sketch.samples.FunctionSamplesView;
+import lagrange.view.Fonts;
+import lagrange.view.Frame;
+import lagrange.view.Header;
+import lagrange.view.NumberedDisk;
+import lagrange.view.Opener;
+import lagrange.view.Presenter;
+import lagrange.view.View;
+import lagrange.view.animation.AnimationView;
+import lagrange.view.curve.SubdivisionCurveView;
+import lagrange.view.plot.FunctionPlotView;
+import lagrange.view.samples.FunctionSamplesView;
 import lagrange.window.Arguments;
 import lagrange.window.Layout;
 import processing.core.PApplet;
@@ -31,8 +38,6 @@ public class Sketch extends PApplet {
 
     /** The stage's side: the models', the files' and the tests' units. */
     public static final int SIZE = Layout.STAGE;
-    /** The grey level every frame starts from (white); the curve mode's press layer is filled with it too. */
-    static final int BACKGROUND = 255;
 
     private List<View> views;
     private int current;
@@ -52,6 +57,8 @@ public class Sketch extends PApplet {
     private File data;
     /** Where the stage lies: computed each frame, but kept while a button is held, so nothing moves under it. */
     private Layout layout = Layout.of(SIZE, SIZE, 0);
+    /** The window's graphics on the project's canvas, made again if Processing replaces them. */
+    private ProcessingCanvas canvas;
 
     public static void main(String[] args) {
         Arguments arguments = null;
@@ -86,7 +93,7 @@ public class Sketch extends PApplet {
     public void setup() {
         Fonts fonts = new Fonts();
         data = DataFiles.folder(sketchFile(""));
-        header = new Header(data, this, fonts);
+        header = new Header(data, fonts);
         surface.setTitle(header.title());
         surface.setResizable(true);
         // a frame made resizable once shown loses the keyboard (seen under Xvfb): give it back
@@ -170,10 +177,13 @@ public class Sketch extends PApplet {
                 Header.messages(mode().message(), snapRequested ? "" : shown),
                 presenter.isOn() ? List.of(presenter.panel(mode())) : List.of(),
                 presenter.isOn() ? presenter.line() : "");
-        if (!mousePressed || layout.width() != width || layout.height() != height) {
-            layout = frame.layout(g, content);
+        if (canvas == null || !canvas.draws(g)) {
+            canvas = new ProcessingCanvas(g);
         }
-        frame.draw(g, layout, content);
+        if (!mousePressed || layout.width() != width || layout.height() != height) {
+            layout = frame.layout(canvas, content);
+        }
+        frame.draw(canvas, layout, content);
         if (snapRequested) {
             snapRequested = false;
             JsonObject data = view.snapshot();

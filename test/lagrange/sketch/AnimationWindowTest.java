@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import lagrange.Neville;
-import lagrange.sketch.animation.AnimationView;
+import lagrange.view.animation.AnimationView;
 import org.junit.jupiter.api.Test;
 import processing.data.JSONArray;
 import processing.data.JSONObject;

@@ -10,16 +10,16 @@ import java.util.function.Supplier;
  * from System.out and System.err so that a passing test run prints nothing of the sketch's, and
  * so that the test can assert on it.
  */
-final class Console {
+public final class Console {
 
     /** What was printed, out and err together, and what the code returned. */
-    record Said<T>(T value, String printed) {
+    public record Said<T>(T value, String printed) {
     }
 
     private Console() {
     }
 
-    static synchronized <T> Said<T> capture(Supplier<T> code) {
+    public static synchronized <T> Said<T> capture(Supplier<T> code) {
         PrintStream out = System.out;
         PrintStream err = System.err;
         ByteArrayOutputStream said = new ByteArrayOutputStream();

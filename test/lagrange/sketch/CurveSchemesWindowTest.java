@@ -1,5 +1,8 @@
 package lagrange.sketch;
 
+import lagrange.view.Geometry;
+import lagrange.view.NumberedDisk;
+import lagrange.view.Header;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -8,7 +11,7 @@ import java.awt.image.BufferedImage;
 import lagrange.Subdivision;
 import lagrange.curve.Scheme;
 import lagrange.curve.SubdivisionCurve;
-import lagrange.sketch.curve.SubdivisionCurveView;
+import lagrange.view.curve.SubdivisionCurveView;
 import org.junit.jupiter.api.Test;
 import processing.data.JSONObject;
 

@@ -9,7 +9,7 @@ import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import lagrange.Neville;
-import lagrange.sketch.plot.FunctionPlotView;
+import lagrange.view.plot.FunctionPlotView;
 import org.junit.jupiter.api.Test;
 import processing.data.JSONArray;
 import processing.data.JSONObject;

@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import lagrange.view.OpenerTest;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 

@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import lagrange.view.Offscreen;
 import java.util.function.IntBinaryOperator;
 
 /** Colour checks on ARGB pixels, with room for anti-aliasing and JPEG's loss. */
@@ -23,7 +24,7 @@ public final class Pixels {
     }
 
     /** Whether some pixel within {@code radius} of (x, y) has the expected colour, to {@code tolerance}. */
-    static boolean near(IntBinaryOperator pixelAt, int width, int height, int x, int y, int radius, int expected,
+    public static boolean near(IntBinaryOperator pixelAt, int width, int height, int x, int y, int radius, int expected,
             int tolerance) {
         for (int dy = -radius; dy <= radius; dy++) {
             for (int dx = -radius; dx <= radius; dx++) {

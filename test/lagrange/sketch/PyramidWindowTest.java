@@ -5,8 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import lagrange.Neville;
-import lagrange.sketch.plot.FunctionPlotView;
-import lagrange.sketch.plot.PyramidCurves;
+import lagrange.view.plot.FunctionPlotView;
+import lagrange.view.plot.PyramidCurves;
 import org.junit.jupiter.api.Test;
 import processing.data.JSONArray;
 import processing.data.JSONObject;

@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import lagrange.view.Offscreen;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -10,7 +11,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
 import lagrange.plot.FunctionPlot;
-import lagrange.sketch.plot.FunctionPlotView;
+import lagrange.view.plot.FunctionPlotView;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import processing.core.PGraphics;

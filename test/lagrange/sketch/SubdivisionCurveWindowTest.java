@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import lagrange.Subdivision;
-import lagrange.sketch.curve.SubdivisionCurveView;
+import lagrange.view.curve.SubdivisionCurveView;
 import org.junit.jupiter.api.Test;
 import processing.data.JSONArray;
 import processing.data.JSONObject;

@@ -1,0 +1,162 @@
+package lagrange.view;
+
+import lagrange.files.Json;
+import java.io.File;
+import java.util.List;
+import java.util.Locale;
+import lagrange.animation.AnimationModel;
+import lagrange.files.ReadProblem;
+import lagrange.lesson.CommonDenominator;
+import lagrange.lesson.Lesson;
+import lagrange.lesson.PageNotes;
+import lagrange.mode.Mode;
+import lagrange.plot.FunctionPlot;
+import lagrange.plot.ProbeValues;
+import lagrange.files.JsonObject;
+
+/**
+ * A lesson on the window: which page is on, its notes, and what stepping does. Each step opens
+ * the page's file again, so that a page a student changed comes back as written; a page that
+ * cannot be read is said by name and stepped over by the next key, so the lesson goes on.
+ */
+public final class Presenter {
+
+    /** The key Processing gives for a key with no character (its keyCode says which). */
+    public static final char CODED = '\uffff';
+    /** The key codes of PAGE UP and PAGE DOWN, in Java's and in the browser's numbering alike. */
+    static final int PAGE_UP = 33;
+    static final int PAGE_DOWN = 34;
+
+    /** The keys the header names while a lesson is on. */
+    static final String KEYS = "n / b: next / back   ENTER: answer   l: leave";
+
+    private final Fonts fonts;
+    private Lesson lesson;
+    private PageNotes notes = new PageNotes("", "", "");
+
+    public Presenter(Fonts fonts) {
+        this.fonts = fonts;
+    }
+
+    /**
+     * The page a key asks for: +1 for PAGE DOWN (what presenters' remotes send) and n, -1 for
+     * PAGE UP and b, 0 for any other key.
+     */
+    public static int direction(char key, int keyCode) {
+        if (key == CODED) {
+            return keyCode == PAGE_DOWN ? 1 : keyCode == PAGE_UP ? -1 : 0;
+        }
+        return key == 'n' || key == 'N' ? 1 : key == 'b' || key == 'B' ? -1 : 0;
+    }
+
+    public boolean isOn() {
+        return lesson != null;
+    }
+
+    /** Starts a lesson of these pages on its first; what opening it did, or why there is no lesson. */
+    public Opener.Opened start(List<File> pages, String where, Opener opener) {
+        if (pages.isEmpty()) {
+            lesson = null;
+            return new Opener.Opened(-1, "no lesson: " + where + " has no pages (.json files)");
+        }
+        lesson = new Lesson(pages);
+        return open(opener);
+    }
+
+    public void leave() {
+        lesson = null;
+    }
+
+    /** One page forward (+1) or back (-1), opened as written; at an end, says so. */
+    public Opener.Opened step(int direction, Opener opener) {
+        if (!lesson.step(direction)) {
+            return new Opener.Opened(-1, direction > 0 ? "the last page: PAGE UP or b goes back, l leaves the lesson"
+                    : "the first page: PAGE DOWN or n goes on");
+        }
+        return open(opener);
+    }
+
+    public void toggleReveal() {
+        lesson.toggleReveal();
+    }
+
+    private Opener.Opened open(Opener opener) {
+        File file = lesson.file();
+        Opener.Opened opened = opener.open(file);
+        if (opened.view() < 0) {
+            notes = new PageNotes(file.getName(), "This page could not be opened; the next key goes on.", "");
+            return opened;
+        }
+        try {
+            notes = PageNotes.read(Json.read(file));
+        } catch (ReadProblem problem) {
+            notes = new PageNotes(file.getName(), "", "");
+            String refusal = "cannot show the caption of " + file.getName() + ": " + problem.getMessage();
+            System.err.println(refusal);
+            return new Opener.Opened(opened.view(), refusal);
+        }
+        return new Opener.Opened(opened.view(), "");
+    }
+
+    /**
+     * The header's line in a lesson: the page and the lesson's keys. The title is the caption's
+     * heading, beside or below the stage, so that the keys always have room beside the picture.
+     */
+    public String line() {
+        return "page " + lesson.page() + " of " + lesson.pages() + "    " + KEYS;
+    }
+
+    /** The caption's panel, with the answer when revealed, computed from what {@code mode} shows now. */
+    public Panel panel(Mode mode) {
+        String reveal = notes.reveal().isEmpty() ? ""
+                : lesson.revealed() ? answer(notes.reveal(), mode) : "ENTER shows the answer";
+        return new CaptionPanel("Page " + lesson.page() + " of " + lesson.pages()
+                + (notes.title().isEmpty() ? "" : ": " + notes.title()), notes.caption(), reveal, lesson.revealed(),
+                fonts);
+    }
+
+    /** The reveal with what the drawing computes put in for its marks. */
+    static String answer(String reveal, Mode mode) {
+        String answer = reveal;
+        if (answer.contains(PageNotes.WEIGHTS)) {
+            answer = answer.replace(PageNotes.WEIGHTS, weights(mode));
+        }
+        if (answer.contains(PageNotes.TIME_FRACTION)) {
+            answer = answer.replace(PageNotes.TIME_FRACTION, timeFraction(mode));
+        }
+        return answer;
+    }
+
+    private static String weights(Mode mode) {
+        if (mode instanceof FunctionPlot plot && plot.pyramid().isShown() && plot.pyramid().hasPolynomial()) {
+            ProbeValues values = plot.pyramid().atProbe();
+            double[] weights = new double[values.n()];
+            for (int i = 0; i < weights.length; i++) {
+                weights[i] = values.weight(i);
+            }
+            return CommonDenominator.of(weights) + " at t* = " + lagrange.plot.ShortNumbers.decimal(values.t());
+        }
+        return "(the weights need the pyramid: press v)";
+    }
+
+    private static String timeFraction(Mode mode) {
+        if (mode instanceof AnimationModel animation && animation.lastTime() > animation.firstTime()) {
+            double a = animation.firstTime();
+            double b = animation.lastTime();
+            double t = animation.time();
+            return String.format(Locale.ROOT, "(t - a)/(b - a) = (%.2f - %.1f)/(%.1f - %.1f) = %.3f", t, a, b, a,
+                    (t - a) / (b - a));
+        }
+        return "(two keyframes are needed)";
+    }
+
+    /** What a snapshot in the lesson says of it: the page, the pages and the caption. */
+    public JsonObject json() {
+        return new JsonObject().put("page", lesson.page()).put("pages", lesson.pages())
+                .put("caption", notes.caption());
+    }
+
+    public String title() {
+        return notes.title();
+    }
+}

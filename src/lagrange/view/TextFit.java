@@ -1,0 +1,70 @@
+package lagrange.view;
+
+import java.util.ArrayList;
+import java.util.List;
+import lagrange.draw.Canvas;
+
+/**
+ * Fits text into a width in the current font of a graphics: shortened with an ellipsis, or
+ * wrapped at spaces (at any character where one word is wider than the line) into at most a
+ * number of lines, the last one shortened if the text goes on. So no text the sketch draws ever
+ * runs past its room.
+ */
+public final class TextFit {
+
+    static final String ELLIPSIS = "\u2026";
+
+    private TextFit() {
+    }
+
+    /** The text, or its longest start that fits {@code width} with an ellipsis after it. */
+    public static String shorten(Canvas g, String text, float width) {
+        if (g.textWidth(text) <= width) {
+            return text;
+        }
+        int end = text.length();
+        while (end > 0 && g.textWidth(text.substring(0, end).stripTrailing() + ELLIPSIS) > width) {
+            end--;
+        }
+        return end == 0 ? "" : text.substring(0, end).stripTrailing() + ELLIPSIS;
+    }
+
+    /**
+     * The text in lines, line i no wider than {@code widths[i]} (the last width for the lines
+     * after it), at most {@code maxLines} of them; a newline in the text starts a new line. Text
+     * left over is cut with an ellipsis on the last line.
+     */
+    public static List<String> wrap(Canvas g, String text, int maxLines, float... widths) {
+        List<String> lines = new ArrayList<>();
+        String[] paragraphs = text.split("\n", -1);
+        for (int p = 0; p < paragraphs.length && lines.size() < maxLines; p++) {
+            String rest = paragraphs[p].strip();
+            do {
+                float width = widths[Math.min(lines.size(), widths.length - 1)];
+                boolean lastLine = lines.size() == maxLines - 1;
+                if (lastLine) {
+                    boolean moreAfter = p < paragraphs.length - 1;
+                    lines.add(shorten(g, rest + (moreAfter ? " " + ELLIPSIS : ""), width));
+                    return lines;
+                }
+                int end = fittingEnd(g, rest, width);
+                lines.add(rest.substring(0, end).stripTrailing());
+                rest = rest.substring(end).strip();
+            } while (!rest.isEmpty());
+        }
+        return lines;
+    }
+
+    /** How much of the text fits one line: up to its last space that fits, or as many characters as fit. */
+    private static int fittingEnd(Canvas g, String text, float width) {
+        if (g.textWidth(text) <= width) {
+            return text.length();
+        }
+        int characters = 1;
+        while (characters < text.length() && g.textWidth(text.substring(0, characters + 1)) <= width) {
+            characters++;
+        }
+        int space = text.lastIndexOf(' ', characters);
+        return space > 0 ? space : characters;
+    }
+}
