@@ -278,7 +278,7 @@
                 <param>lagrange.sketch.*</param>
                 <param>lagrange.bench.*</param>
                 <!-- runs a browser: seconds a run, and the writer's unit tests cover the same code -->
-                <param>lagrange.page.*BrowserTest</param>
+                <param>lagrange.*BrowserTest</param>
               </excludedTestClasses>
               <mutators><mutator>DEFAULTS</mutator></mutators>
               <mutationThreshold>90</mutationThreshold>

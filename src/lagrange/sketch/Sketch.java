@@ -24,6 +24,7 @@ import lagrange.view.samples.FunctionSamplesView;
 import lagrange.window.Arguments;
 import lagrange.window.Layout;
 import processing.core.PApplet;
+import lagrange.draw.SvgCanvas;
 import lagrange.files.JsonObject;
 
 /**
@@ -193,7 +194,10 @@ public class Sketch extends PApplet {
                     data.put("title", presenter.title());
                 }
             }
-            notice = new Notice(snapshots.snap(g, data, layout, pixelDensity), now);
+            // the same frame again as vector shapes, its texts measured as the window's were
+            SvgCanvas vector = new SvgCanvas(width, height, canvas);
+            frame.draw(vector, layout, content);
+            notice = new Notice(snapshots.snap(g, data, layout, pixelDensity, vector.svg()), now);
         }
     }
 

@@ -7,7 +7,8 @@ import processing.core.PGraphics;
 import lagrange.files.JsonObject;
 
 /**
- * 'p': the window as pictures/Pnnn.jpg and the data that made it as Pnnn.json, numbered past
+ * 'p': the window as pictures/Pnnn.jpg, the same frame as a vector picture Pnnn.svg, and the
+ * data that made it as Pnnn.json, numbered past
  * every snapshot already in the folder, so no earlier one is ever overwritten.
  */
 final class Snapshots {
@@ -23,7 +24,7 @@ final class Snapshots {
      * in the picture: picture pixel = view.x + view.scale * stage unit (likewise y), in the
      * picture's own pixels, so times the screen's {@code density}. Returns what to tell the user.
      */
-    String snap(PGraphics frame, JsonObject data, Layout layout, int density) {
+    String snap(PGraphics frame, JsonObject data, Layout layout, int density, String svg) {
         data.put("view", new JsonObject()
                 .put("x", layout.stageX() * density)
                 .put("y", layout.stageY() * density)
@@ -45,12 +46,18 @@ final class Snapshots {
         if (!frame.save(picture.getAbsolutePath()) || !picture.isFile()) {
             return "cannot snap: " + picture + " was not written";
         }
+        File vector = new File(folder, PictureNumbering.baseName(number) + ".svg");
+        try {
+            java.nio.file.Files.writeString(vector.toPath(), svg);
+        } catch (java.io.IOException | RuntimeException unwritten) {
+            return "snapped " + picture.getName() + ", but " + vector.getName() + " was not written";
+        }
         try {
             java.nio.file.Files.writeString(json.toPath(), data.toString());
         } catch (java.io.IOException | RuntimeException unwritten) {
             return "snapped " + picture.getName() + ", but " + json.getName() + " was not written";
         }
-        return "snapped " + folder.getName() + "/" + picture.getName() + " and " + json.getName();
+        return "snapped " + folder.getName() + "/" + picture.getName() + ", " + vector.getName() + " and " + json.getName();
     }
 
     private File picture(int number) {

@@ -19,7 +19,7 @@ import org.junit.jupiter.api.Assumptions;
  * Debian's chromium, headless, run once per call with a fresh profile and nothing from the
  * network: it prints a page's DOM after its scripts ran, or takes its screenshot.
  */
-final class Chromium {
+public final class Chromium {
 
     private static final String PROGRAM = "chromium";
     private static final long TIMEOUT_SECONDS = 90;
@@ -28,7 +28,7 @@ final class Chromium {
     }
 
     /** Skips the test without chromium, except in CI, where the browser test must run. */
-    static void require() {
+    public static void require() {
         boolean found = onPath();
         if (!found && "true".equals(System.getenv("CI"))) {
             fail("CI must run the browser test: install Debian's chromium (see .ci/run)");
@@ -42,7 +42,7 @@ final class Chromium {
     }
 
     /** A screenshot of {@code page} in a window of width x height CSS pixels, at one pixel per CSS pixel. */
-    static void screenshot(Path page, int width, int height, Path png) throws IOException, InterruptedException {
+    public static void screenshot(Path page, int width, int height, Path png) throws IOException, InterruptedException {
         run(page, List.of("--screenshot=" + png, "--window-size=" + width + "," + height,
                 "--force-device-scale-factor=1", "--hide-scrollbars"), png);
         assertTrue(Files.size(png) > 0, "chromium wrote no screenshot");

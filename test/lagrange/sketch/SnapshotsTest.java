@@ -32,8 +32,8 @@ class SnapshotsTest {
     void snapsArePictureAndDataNumberedOnePastTheHighest() throws Exception {
         Path pictures = folder.resolve("pictures");
         Snapshots snapshots = new Snapshots(pictures.toFile());
-        assertEquals("snapped pictures/P000.jpg and P000.json", snapshots.snap(frame, data, DEFAULT, 1));
-        assertEquals("snapped pictures/P001.jpg and P001.json", snapshots.snap(frame, data, DEFAULT, 1));
+        assertEquals("snapped pictures/P000.jpg, P000.svg and P000.json", snapshots.snap(frame, data, DEFAULT, 1, "<svg/>"));
+        assertEquals("snapped pictures/P001.jpg, P001.svg and P001.json", snapshots.snap(frame, data, DEFAULT, 1, "<svg/>"));
         BufferedImage picture = ImageIO.read(pictures.resolve("P001.jpg").toFile());
         assertEquals(Sketch.SIZE, picture.getWidth());
         assertEquals(5, JSONObject.parse(Files.readString(pictures.resolve("P001.json"))).getInt("n"));
@@ -45,7 +45,7 @@ class SnapshotsTest {
         Path pictures = Files.createDirectories(folder.resolve("pictures"));
         Files.write(pictures.resolve("P006.json"), earlier);
         Files.write(pictures.resolve("P002.jpg"), earlier);
-        assertEquals("snapped pictures/P007.jpg and P007.json", new Snapshots(pictures.toFile()).snap(frame, data, DEFAULT, 1));
+        assertEquals("snapped pictures/P007.jpg, P007.svg and P007.json", new Snapshots(pictures.toFile()).snap(frame, data, DEFAULT, 1, "<svg/>"));
         assertArrayEquals(earlier, Files.readAllBytes(pictures.resolve("P006.json")));
         assertArrayEquals(earlier, Files.readAllBytes(pictures.resolve("P002.jpg")));
     }
@@ -53,9 +53,9 @@ class SnapshotsTest {
     @Test
     void aFolderThatCannotBeMadeIsReportedNotThrown() throws Exception {
         File blocker = Files.writeString(folder.resolve("a-file"), "not a folder").toFile();
-        String message = new Snapshots(new File(blocker, "pictures")).snap(frame, data, DEFAULT, 1);
+        String message = new Snapshots(new File(blocker, "pictures")).snap(frame, data, DEFAULT, 1, "<svg/>");
         assertTrue(message.startsWith("cannot snap"), message);
-        message = new Snapshots(blocker).snap(frame, data, DEFAULT, 1);
+        message = new Snapshots(blocker).snap(frame, data, DEFAULT, 1, "<svg/>");
         assertTrue(message.startsWith("cannot snap"), message);
     }
 }
