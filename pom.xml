@@ -272,10 +272,12 @@
             </dependencies>
             <configuration>
               <targetClasses><param>${pit.classes}</param></targetClasses>
-              <excludedClasses><param>lagrange.sketch.*</param></excludedClasses>
+              <!-- the shell and the views (drawn and checked by the pixel tests, as before they left the shell) -->
+              <excludedClasses><param>lagrange.sketch.*</param><param>lagrange.view.*</param><param>lagrange.draw.*</param></excludedClasses>
               <targetTests><param>lagrange.*</param></targetTests>
               <excludedTestClasses>
                 <param>lagrange.sketch.*</param>
+                <param>lagrange.view.*</param>
                 <param>lagrange.bench.*</param>
                 <!-- runs a browser: seconds a run, and the writer's unit tests cover the same code -->
                 <param>lagrange.*BrowserTest</param>

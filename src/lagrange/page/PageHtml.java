@@ -111,9 +111,16 @@ final class PageHtml {
     private static void figure(StringBuilder out, SnapshotList.Entry snapshot) {
         String caption = Html.escape(snapshot.caption().get(0));
         out.append("<figure id=\"").append(snapshot.name()).append("\">\n")
-                .append("<img src=\"").append(snapshot.picture()).append("\" alt=\"Snapshot ").append(snapshot.name())
+                .append("<img").append(snapshot.svg().isEmpty() ? "" : " class=\"screen\"").append(" src=\"")
+                .append(snapshot.picture()).append("\" alt=\"Snapshot ").append(snapshot.name())
                 .append(": ").append(caption).append('"')
-                .append(snapshot.size() == null ? "" : " " + snapshot.size().attributes()).append(">\n")
+                .append(snapshot.size() == null ? "" : " " + snapshot.size().attributes()).append(">\n");
+        if (!snapshot.svg().isEmpty()) { // printed sharp: the vector picture in place of the JPEG
+            out.append("<img class=\"print\" src=\"").append(snapshot.svg()).append("\" alt=\"Snapshot ")
+                    .append(snapshot.name()).append(": ").append(caption).append('"')
+                    .append(snapshot.size() == null ? "" : " " + snapshot.size().attributes()).append(">\n");
+        }
+        out
                 .append("<figcaption><span class=\"snapshot-name\">").append(snapshot.name()).append("</span>: ")
                 .append(caption);
         for (String line : snapshot.caption().subList(1, snapshot.caption().size())) {
@@ -121,6 +128,10 @@ final class PageHtml {
         }
         if (!snapshot.json().isEmpty()) {
             out.append("<br>\n<a href=\"").append(snapshot.json()).append("\">").append(snapshot.json()).append("</a>");
+        }
+        if (!snapshot.svg().isEmpty()) {
+            out.append("<br>\n<a href=\"").append(snapshot.svg()).append("\">").append(snapshot.svg())
+                    .append("</a>: vector picture, for printing");
         }
         out.append("</figcaption>\n</figure>\n");
     }

@@ -25,6 +25,7 @@ final class PageStyle {
             img { max-width: 100%; height: auto; }
             figure { margin: 0 0 1.75rem; }
             figure img { display: block; border: 1px solid #ccc; }
+            figure img.print { display: none; }
             figcaption { margin-top: .35rem; }
             figcaption .snapshot-name { font-weight: 600; }
             code, pre { font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-size: .92em; }
@@ -36,6 +37,8 @@ final class PageStyle {
               h2 { break-after: avoid; }
               figure, pre, li { break-inside: avoid; }
               figure img { max-height: 16cm; width: auto; }
+              figure img.screen { display: none; }
+              figure img.print { display: block; }
             }
             """;
 

@@ -31,7 +31,7 @@ final class SnapshotList {
      * @param caption what it shows, the first line the mode's summary
      * @param size the picture's size, null when it is no picture Java reads
      */
-    record Entry(String name, String picture, String json, List<String> caption, ImageSize size) {
+    record Entry(String name, String picture, String json, String svg, List<String> caption, ImageSize size) {
     }
 
     private SnapshotList() {
@@ -60,16 +60,17 @@ final class SnapshotList {
     private static Entry entry(File folder, String picture) {
         String name = picture.substring(0, picture.length() - ".jpg".length());
         ImageSize size = ImageSize.of(new File(folder, picture));
+        String svg = new File(folder, name + ".svg").isFile() ? name + ".svg" : "";
         File json = new File(folder, name + ".json");
         if (!json.isFile()) {
-            return new Entry(name, picture, "",
+            return new Entry(name, picture, "", svg,
                     List.of("no " + json.getName() + " beside this picture, so what it shows is unknown"), size);
         }
         try {
             Object tree = Json.read(json);
-            return new Entry(name, picture, json.getName(), Caption.of(tree), size);
+            return new Entry(name, picture, json.getName(), svg, Caption.of(tree), size);
         } catch (ReadProblem unreadable) {
-            return new Entry(name, picture, json.getName(), List.of(json.getName() + " could not be read ("
+            return new Entry(name, picture, json.getName(), svg, List.of(json.getName() + " could not be read ("
                     + unreadable.getMessage() + "), so what it shows is unknown"), size);
         }
     }

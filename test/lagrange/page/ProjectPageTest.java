@@ -24,6 +24,22 @@ import org.junit.jupiter.api.Test;
 class ProjectPageTest {
 
     @Test
+    void aSnapshotsVectorPictureIsLinkedAndPrintedInPlaceOfItsJpeg() throws IOException {
+        try (PageFolder folder = PageFolder.withAuthor()) {
+            folder.snapshot("P000", "{\"mode\": \"function plot\", \"constraints\": [], \"n\": 0}", java.awt.Color.RED, java.awt.Color.RED, java.awt.Color.RED, java.awt.Color.RED);
+            folder.snapshot("P001", "{\"mode\": \"function plot\", \"constraints\": [], \"n\": 0}", java.awt.Color.RED, java.awt.Color.RED, java.awt.Color.RED, java.awt.Color.RED);
+            Files.writeString(folder.pictures.resolve("P001.svg"), "<svg xmlns=\"http://www.w3.org/2000/svg\"/>");
+            folder.write();
+            String html = folder.html();
+            assertTrue(html.contains("<a href=\"P001.svg\">P001.svg</a>: vector picture, for printing"), html);
+            assertTrue(html.contains("<img class=\"print\" src=\"P001.svg\""), html);
+            assertTrue(html.contains("<img class=\"screen\" src=\"P001.jpg\""), html);
+            assertFalse(html.contains("P000.svg"), "no link to a vector picture that is not there: " + html);
+            assertTrue(html.contains("figure img.screen { display: none; }"), "printed: the SVG, not the JPEG");
+        }
+    }
+
+    @Test
     void holdsTheAuthorEscapedAndTheEmail() throws IOException {
         try (PageFolder folder = PageFolder.withAuthor()) {
             ProjectPage.Result result = folder.write();

@@ -52,7 +52,7 @@ class SnapshotListTest {
         try (PageFolder folder = new PageFolder()) {
             folder.snapshot("P003", "{\"mode\": \"function plot\", \"n\": 2}", GREY);
             SnapshotList.Entry entry = SnapshotList.of(folder.pictures.toFile()).get(0);
-            assertEquals(new SnapshotList.Entry("P003", "P003.jpg", "P003.json", List.of("function plot, 2 points"),
+            assertEquals(new SnapshotList.Entry("P003", "P003.jpg", "P003.json", "", List.of("function plot, 2 points"),
                     new ImageSize(300, 200)), entry);
         }
     }
@@ -70,7 +70,7 @@ class SnapshotListTest {
             assertTrue(notAPicture.caption().get(0).startsWith("P003.json could not be read ("), notAPicture.caption().get(0));
             assertEquals(List.of("P002.json could not be read (is not valid JSON at character 9: the text ends too soon),"
                     + " so what it shows is unknown"), entries.get(1).caption());
-            assertEquals(new SnapshotList.Entry("P001", "P001.jpg", "",
+            assertEquals(new SnapshotList.Entry("P001", "P001.jpg", "", "",
                     List.of("no P001.json beside this picture, so what it shows is unknown"), new ImageSize(300, 200)),
                     entries.get(2));
         }

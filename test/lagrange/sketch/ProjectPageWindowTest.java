@@ -18,8 +18,9 @@ class ProjectPageWindowTest {
             window.key("w");
             String page = read(window.awaitPicture("index.html"));
             assertTrue(page.contains("<p class=\"name\">Window Test</p>"), page);
-            assertTrue(page.contains("<img src=\"P000.jpg\" alt=\"Snapshot P000: function plot, 5 points, recursive\""), page);
+            assertTrue(page.contains("<img class=\"screen\" src=\"P000.jpg\" alt=\"Snapshot P000: function plot, 5 points, recursive\""), page);
             assertTrue(window.listPictures().contains("face.jpg"), window.listPictures().toString());
+            assertTrue(window.listPictures().contains("P000.svg"), "p writes the vector picture beside the JPEG: " + window.listPictures());
 
             window.key("Tab");
             window.key("p");
@@ -30,8 +31,8 @@ class ProjectPageWindowTest {
                 Thread.sleep(100);
             }
             page = read(window.pictures.resolve("index.html"));
-            assertTrue(page.indexOf("<img src=\"P001.jpg\" alt=\"Snapshot P001: curve by subdivision, 0 points")
-                    < page.indexOf("<img src=\"P000.jpg\""), "W wrote it again, newest first: " + page);
+            assertTrue(page.indexOf("<img class=\"screen\" src=\"P001.jpg\" alt=\"Snapshot P001: curve by subdivision, 0 points")
+                    < page.indexOf("<img class=\"screen\" src=\"P000.jpg\""), "W wrote it again, newest first: " + page);
         }
     }
 
