@@ -1,7 +1,7 @@
 package lagrange.animation;
 
-import java.util.Locale;
 import lagrange.mode.Area;
+import lagrange.mode.Decimals;
 import lagrange.mode.Words;
 
 /**
@@ -45,6 +45,6 @@ public final class AnimationStatus {
 
     /** A time as the window shows it, in seconds to the hundredth. */
     public static String seconds(double t) {
-        return String.format(Locale.ROOT, "%.2f s", t);
+        return Decimals.fixed(t, 2) + " s";
     }
 }

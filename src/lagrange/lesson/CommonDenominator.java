@@ -1,6 +1,6 @@
 package lagrange.lesson;
 
-import java.util.Locale;
+import lagrange.mode.Decimals;
 
 /**
  * Weights written as the lecture's practice problems answer them: over their common denominator
@@ -14,6 +14,8 @@ public final class CommonDenominator {
     static final int LARGEST = 1024;
     /** Units in the last place that a weight computed by Neville's blends may be off its fraction. */
     static final double ULPS = 8;
+    /** Significant digits of a weight that is no small fraction: 0.1376. */
+    private static final int SIGNIFICANT = 4;
 
     private CommonDenominator() {
     }
@@ -34,7 +36,7 @@ public final class CommonDenominator {
         }
         StringBuilder text = new StringBuilder("(");
         for (int i = 0; i < weights.length; i++) {
-            text.append(i == 0 ? "" : ", ").append(Math.round(weights[i] * common));
+            text.append(i == 0 ? "" : ", ").append(Decimals.round(weights[i] * common));
         }
         return text.append(common == 1 ? ")" : ")/" + common).toString();
     }
@@ -60,7 +62,7 @@ public final class CommonDenominator {
     private static String decimals(double[] weights) {
         StringBuilder text = new StringBuilder("(");
         for (int i = 0; i < weights.length; i++) {
-            text.append(i == 0 ? "" : ", ").append(String.format(Locale.ROOT, "%.4g", weights[i]));
+            text.append(i == 0 ? "" : ", ").append(Decimals.general(weights[i], SIGNIFICANT));
         }
         return text.append(")").toString();
     }

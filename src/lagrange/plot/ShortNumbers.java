@@ -2,7 +2,7 @@ package lagrange.plot;
 
 import java.math.BigDecimal;
 import java.math.MathContext;
-import java.util.Locale;
+import lagrange.mode.Decimals;
 
 /**
  * Numbers written short enough for the pyramid's cells, ten to a row in a 600-pixel window, and
@@ -40,7 +40,7 @@ public final class ShortNumbers {
             return Long.toString((long) v);
         }
         if (size >= LARGE || size < SMALL) {
-            String[] parts = String.format(Locale.ROOT, "%.2e", v).split("e");
+            String[] parts = Decimals.scientific(v, 2).split("e");
             return parts[0] + "e" + Integer.parseInt(parts[1]);
         }
         int wholeDigits = (int) Math.floor(Math.log10(size)) + 1;
@@ -51,7 +51,7 @@ public final class ShortNumbers {
     /** v as a fraction p/q in lowest terms with 1 < q <= 64, if it is one to round-off; else "". */
     public static String fraction(double v) {
         for (int q = 2; q <= LARGEST_DENOMINATOR; q++) {
-            long p = Math.round(v * q);
+            long p = Decimals.round(v * q);
             if (Math.abs(v - (double) p / q) <= ROUND_OFF * Math.max(1, Math.abs(v)) && gcd(Math.abs(p), q) == 1) {
                 return p + "/" + q;
             }

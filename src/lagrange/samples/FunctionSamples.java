@@ -1,9 +1,9 @@
 package lagrange.samples;
 
 import java.util.Arrays;
-import java.util.Locale;
 import lagrange.Neville.Method;
 import lagrange.mode.Area;
+import lagrange.mode.Decimals;
 import lagrange.mode.Grab;
 import lagrange.mode.Mode;
 
@@ -203,9 +203,9 @@ public final class FunctionSamples implements Mode {
      */
     static String figure(double value) {
         if (value != 0 && (value < 1e-3 || value >= 1e5)) {
-            return String.format(Locale.ROOT, "%.2e", value).replace("e+0", "e").replace("e-0", "e-").replace("e+", "e");
+            return Decimals.scientific(value, 2).replace("e+0", "e").replace("e-0", "e-").replace("e+", "e");
         }
-        return String.format(Locale.ROOT, value >= 100 ? "%.0f" : "%.3g", value);
+        return value >= 100 ? Decimals.fixed(value, 0) : Decimals.general(value, 3);
     }
 
     @Override

@@ -137,8 +137,9 @@ final class Presenter {
             double a = animation.firstTime();
             double b = animation.lastTime();
             double t = animation.time();
-            return String.format(Locale.ROOT, "(t - a)/(b - a) = (%.2f - %.1f)/(%.1f - %.1f) = %.3f", t, a, b, a,
-                    (t - a) / (b - a));
+            return "(t - a)/(b - a) = (" + lagrange.mode.Decimals.fixed(t, 2) + " - " + lagrange.mode.Decimals.fixed(a, 1)
+                    + ")/(" + lagrange.mode.Decimals.fixed(b, 1) + " - " + lagrange.mode.Decimals.fixed(a, 1) + ") = "
+                    + lagrange.mode.Decimals.fixed((t - a) / (b - a), 3);
         }
         return "(two keyframes are needed)";
     }

@@ -54,9 +54,9 @@ final class TimelineView {
         g.textFont(fonts.text);
         g.fill(0);
         g.textAlign(PConstants.RIGHT, PConstants.CENTER);
-        g.text(String.format(Locale.ROOT, "%.1f s", animation.firstTime()), (float) line.left() - TICK, y);
+        g.text(lagrange.mode.Decimals.fixed(animation.firstTime(), 1) + " s", (float) line.left() - TICK, y);
         g.textAlign(PConstants.LEFT, PConstants.CENTER);
-        g.text(String.format(Locale.ROOT, "%.1f s", animation.lastTime()), (float) line.right() + TICK, y);
+        g.text(lagrange.mode.Decimals.fixed(animation.lastTime(), 1) + " s", (float) line.right() + TICK, y);
         float[] ticks = new float[keyframes.size()];
         for (int i = 0; i < ticks.length; i++) {
             ticks[i] = x(keyframes.get(i).time());

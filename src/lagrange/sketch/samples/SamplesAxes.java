@@ -77,7 +77,7 @@ final class SamplesAxes {
         if (value == 0) {
             return "0";
         }
-        String text = String.format(Locale.ROOT, "%.2f", value);
+        String text = lagrange.mode.Decimals.fixed(value, 2);
         return text.replaceAll("0+$", "").replaceAll("\\.$", "");
     }
 
