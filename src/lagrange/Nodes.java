@@ -37,7 +37,8 @@ public final class Nodes {
     /**
      * Chebyshev's n points on [a, b], the roots of the Chebyshev polynomial T_n mapped there:
      * x_k = (a + b)/2 + (b - a)/2 cos((2k + 1) pi / (2n)), k = 0..n-1, returned in ascending
-     * order (the k = n-1 node first). They lie strictly inside (a, b). O(n).
+     * order (the k = n-1 node first). They lie strictly inside (a, b). O(n). The cosine is
+     * StrictMath's, the same to the bit on every surface.
      *
      * @throws IllegalArgumentException if n < 1, a or b is not finite, a >= b, b - a overflows,
      *     or the interval is too short for n distinct doubles
@@ -47,7 +48,7 @@ public final class Nodes {
         double middle = a + width / 2;
         double[] nodes = new double[n];
         for (int k = 0; k < n; k++) {
-            nodes[n - 1 - k] = middle + width / 2 * Math.cos((2 * k + 1) * Math.PI / (2 * n));
+            nodes[n - 1 - k] = middle + width / 2 * StrictMath.cos((2 * k + 1) * Math.PI / (2 * n));
         }
         return requireDistinct(nodes, n, a, b);
     }

@@ -6,7 +6,9 @@ import java.util.Locale;
  * The functions the mode samples, each on its own interval: Runge's 1/(1 + 25 x^2), whose
  * equispaced interpolants diverge near the ends (Runge 1901); |x|, which is not smooth at 0;
  * sin(pi x) and e^x, smooth everywhere, whose interpolants converge at any nodes. The range is
- * what the plot shows of each, with room above and below for the polynomial's swings.
+ * what the plot shows of each, with room above and below for the polynomial's swings. They are
+ * evaluated by StrictMath, whose results are fixed to the bit: Math.sin and exp may differ by an
+ * ulp between the JVM and the browser.
  */
 public enum SampledFunction {
 
@@ -25,13 +27,13 @@ public enum SampledFunction {
     SIN("sin(\u03c0x)", "sin(\u03c0x)", -2, 2) {
         @Override
         public double at(double x) {
-            return Math.sin(Math.PI * x);
+            return StrictMath.sin(Math.PI * x);
         }
     },
     EXP("e^x", "e^x", -1, 3) {
         @Override
         public double at(double x) {
-            return Math.exp(x);
+            return StrictMath.exp(x);
         }
     };
 
