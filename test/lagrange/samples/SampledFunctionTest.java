@@ -15,7 +15,9 @@ class SampledFunctionTest {
         assertEquals(0.5, SampledFunction.ABS.at(-0.5), 0);
         assertEquals(1, SampledFunction.SIN.at(0.5), 0);
         assertEquals(0, SampledFunction.SIN.at(0), 0);
-        assertEquals(Math.E, SampledFunction.EXP.at(1), 0);
+        // StrictMath's exp (fdlibm, the same on every surface) is faithful, not correctly rounded:
+        // exp(1) is 2.7182818284590455, one unit in the last place above the double nearest e
+        assertEquals(Math.E, SampledFunction.EXP.at(1), Math.ulp(Math.E));
     }
 
     @Test
