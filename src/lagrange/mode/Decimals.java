@@ -1,7 +1,6 @@
 package lagrange.mode;
 
 import java.math.BigDecimal;
-import java.math.MathContext;
 import java.math.RoundingMode;
 
 /**
@@ -16,6 +15,10 @@ import java.math.RoundingMode;
  * value: 0.125 is "0.13" and 2.675, whose double lies below 2.675, is "2.68". A negative number,
  * and -0.0, keep their sign when rounded to zero ("-0.00"); NaN and the infinities are written
  * "NaN", "Infinity", "-Infinity". Cost: O(d) for d digits written.
+ *
+ * <p>Only {@code setScale}, {@code movePointLeft} and {@code unscaledValue} of BigDecimal are
+ * used: TeaVM's {@code round(MathContext)} leaves a number unrounded when it has one digit too
+ * many (1.005 to three digits stays 1.005), and its {@code precision()} is not needed.
  */
 public final class Decimals {
 
@@ -50,8 +53,8 @@ public final class Decimals {
         if (!Double.isFinite(v)) {
             return special(v);
         }
-        BigDecimal rounded = significant(v, decimals + 1);
-        int exponent = v == 0 ? 0 : exponent(rounded);
+        BigDecimal rounded = significant(digits(v), decimals + 1);
+        int exponent = exponent(rounded);
         BigDecimal mantissa = rounded.movePointLeft(exponent).setScale(decimals, RoundingMode.UNNECESSARY);
         String power = Integer.toString(Math.abs(exponent));
         return sign(v) + mantissa.toPlainString() + (exponent < 0 ? "e-" : "e+")
@@ -72,8 +75,8 @@ public final class Decimals {
             return special(v);
         }
         int kept = Math.max(1, significant);
-        BigDecimal rounded = significant(v, kept);
-        int exponent = v == 0 ? 0 : exponent(rounded);
+        BigDecimal rounded = significant(digits(v), kept);
+        int exponent = exponent(rounded);
         if (exponent < -4 || exponent >= kept) {
             return scientific(v, kept - 1);
         }
@@ -96,14 +99,24 @@ public final class Decimals {
         return new BigDecimal(Double.toString(Math.abs(v)));
     }
 
-    /** |v| rounded half up to {@code count} significant digits, count >= 1. */
-    private static BigDecimal significant(double v, int count) {
-        return digits(v).round(new MathContext(count, RoundingMode.HALF_UP));
+    /**
+     * value rounded half up to {@code count} significant digits, as {@code round(new
+     * MathContext(count))} on the JVM, but with the scale of the last digit kept: a carry gives
+     * one digit more, 9.995 to three digits is 10.00 (the same number as the JVM's 10.0); zero
+     * stays as it is.
+     *
+     * @throws IllegalArgumentException if count is below 1
+     */
+    public static BigDecimal significant(BigDecimal value, int count) {
+        if (count < 1) {
+            throw new IllegalArgumentException("count is " + count + ": at least one significant digit is kept");
+        }
+        return value.signum() == 0 ? value : value.setScale(count - 1 - exponent(value), RoundingMode.HALF_UP);
     }
 
-    /** The power of ten of a nonzero value's leading digit: 2 for 123, -3 for 0.00123. */
-    private static int exponent(BigDecimal nonzero) {
-        return nonzero.precision() - nonzero.scale() - 1;
+    /** The power of ten of the leading digit: 2 for 123, -3 for 0.00123, 1 for 10.00; 0 for zero. */
+    private static int exponent(BigDecimal value) {
+        return value.signum() == 0 ? 0 : value.unscaledValue().abs().toString().length() - value.scale() - 1;
     }
 
     /** "-" for a negative number or -0.0, as the Formatter writes them, else "". */

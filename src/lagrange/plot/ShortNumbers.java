@@ -1,7 +1,6 @@
 package lagrange.plot;
 
 import java.math.BigDecimal;
-import java.math.MathContext;
 import lagrange.mode.Decimals;
 
 /**
@@ -44,8 +43,8 @@ public final class ShortNumbers {
             return parts[0] + "e" + Integer.parseInt(parts[1]);
         }
         int wholeDigits = (int) Math.floor(Math.log10(size)) + 1;
-        MathContext kept = new MathContext(Math.max(DIGITS, wholeDigits + 1));
-        return new BigDecimal(v).round(kept).stripTrailingZeros().toPlainString();
+        int kept = Math.max(DIGITS, wholeDigits + 1);
+        return Decimals.significant(new BigDecimal(v), kept).stripTrailingZeros().toPlainString();
     }
 
     /** v as a fraction p/q in lowest terms with 1 < q <= 64, if it is one to round-off; else "". */

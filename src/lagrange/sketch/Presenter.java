@@ -137,9 +137,9 @@ final class Presenter {
             double a = animation.firstTime();
             double b = animation.lastTime();
             double t = animation.time();
-            return "(t - a)/(b - a) = (" + lagrange.mode.Decimals.fixed(t, 2) + " - " + lagrange.mode.Decimals.fixed(a, 1)
-                    + ")/(" + lagrange.mode.Decimals.fixed(b, 1) + " - " + lagrange.mode.Decimals.fixed(a, 1) + ") = "
-                    + lagrange.mode.Decimals.fixed((t - a) / (b - a), 3);
+            return "(t - a)/(b - a) = (" + lagrange.mode.Decimals.fixed(t, 2) + " - "
+                    + lagrange.mode.Decimals.fixed(a, 1) + ")/(" + lagrange.mode.Decimals.fixed(b, 1) + " - "
+                    + lagrange.mode.Decimals.fixed(a, 1) + ") = " + lagrange.mode.Decimals.fixed((t - a) / (b - a), 3);
         }
         return "(two keyframes are needed)";
     }

@@ -3,6 +3,8 @@ package lagrange.mode;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.math.BigDecimal;
+import java.math.MathContext;
+import java.math.RoundingMode;
 import java.util.List;
 import java.util.Locale;
 import net.jqwik.api.Arbitraries;
@@ -27,7 +29,8 @@ class DecimalsPropertiesTest {
 
     @Property(tries = TRIES)
     void fixedIsTheFormattersF(@ForAll("numbers") double v, @ForAll @IntRange(min = 0, max = 6) int decimals) {
-        assertEquals(String.format(Locale.ROOT, "%." + decimals + "f", v), Decimals.fixed(v, decimals), () -> "v = " + v);
+        assertEquals(String.format(Locale.ROOT, "%." + decimals + "f", v), Decimals.fixed(v, decimals),
+                () -> "v = " + v);
     }
 
     @Property(tries = TRIES)
@@ -54,6 +57,19 @@ class DecimalsPropertiesTest {
     @Property(tries = TRIES)
     void roundIsTheJvmsMathRound(@ForAll("numbers") double v) {
         assertEquals(Math.round(v), Decimals.round(v), () -> "v = " + v);
+    }
+
+    /** The same number as the JVM's round(MathContext), whose TeaVM twin leaves a one-digit excess unrounded. */
+    @Property(tries = TRIES)
+    void significantIsTheJvmsRound(@ForAll("numbers") double v, @ForAll @IntRange(min = 1, max = 20) int count) {
+        if (Double.isFinite(v)) {
+            BigDecimal exact = new BigDecimal(v);
+            BigDecimal shortest = new BigDecimal(Double.toString(v));
+            assertEquals(0, exact.round(new MathContext(count, RoundingMode.HALF_UP))
+                    .compareTo(Decimals.significant(exact, count)), () -> "v = " + v);
+            assertEquals(0, shortest.round(new MathContext(count, RoundingMode.HALF_UP))
+                    .compareTo(Decimals.significant(shortest, count)), () -> "v = " + v);
+        }
     }
 
     @Provide

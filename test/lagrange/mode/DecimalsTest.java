@@ -3,6 +3,7 @@ package lagrange.mode;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
+import java.math.BigDecimal;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
@@ -104,8 +105,25 @@ class DecimalsTest {
         assertEquals(rounded, Decimals.round(v));
     }
 
+    @ParameterizedTest
+    @CsvSource({
+        "1.005, 3, 1.01",       // TeaVM's round(new MathContext(3)) leaves 1.005
+        "9.995, 3, 10.00",      // a carry keeps the last digit's place
+        "12345, 4, 1.235E+4",
+        "0.015, 1, 0.02",
+        "-2.5, 1, -3",
+        "0.0, 3, 0.0",
+        "412.25, 4, 412.3",
+    })
+    void significantRoundsHalfUpToTheCount(String value, int count, String rounded) {
+        assertEquals(rounded, Decimals.significant(new BigDecimal(value), count).toString());
+    }
+
     @Test
     void aNegativeCountOfDigitsIsRefused() {
+        assertEquals("count is 0: at least one significant digit is kept",
+                assertThrows(IllegalArgumentException.class, () -> Decimals.significant(BigDecimal.ONE, 0))
+                        .getMessage());
         assertEquals("decimals is -1: a count of digits is at least 0",
                 assertThrows(IllegalArgumentException.class, () -> Decimals.fixed(1, -1)).getMessage());
         assertThrows(IllegalArgumentException.class, () -> Decimals.scientific(1, -1));

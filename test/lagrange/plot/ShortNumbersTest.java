@@ -13,6 +13,9 @@ class ShortNumbersTest {
         "-12, -12",
         "0, 0",
         "412.53, 412.5",
+        "412.25, 412.3",       // exact in binary, one digit too many: half up (TeaVM's round(MathContext) kept it)
+        "1.0625, 1.063",
+        "-1.0625, -1.063",
         "16.3333333, 16.33",
         "-0.16666666, -0.1667",
         "1234.56, 1234.6",
