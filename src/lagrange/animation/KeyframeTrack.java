@@ -3,7 +3,7 @@ package lagrange.animation;
 import java.util.ArrayList;
 import java.util.List;
 import lagrange.mode.Area;
-import lagrange.mode.Decimals;
+import lagrange.mode.PortableMath;
 import lagrange.mode.Placement;
 import lagrange.mode.Words;
 
@@ -159,10 +159,10 @@ public final class KeyframeTrack {
     public String resize(int i, double step) {
         double radius = keyframes.get(i).radius() + step;
         if (!(radius >= MIN_RADIUS)) {
-            return "keyframe " + i + " is as small as it gets (radius at least " + Decimals.round(MIN_RADIUS) + " pixels)";
+            return "keyframe " + i + " is as small as it gets (radius at least " + PortableMath.round(MIN_RADIUS) + " pixels)";
         }
         if (radius > maxRadius()) {
-            return "keyframe " + i + " is as large as it gets (radius at most " + Decimals.round(Math.floor(maxRadius()))
+            return "keyframe " + i + " is as large as it gets (radius at most " + PortableMath.round(Math.floor(maxRadius()))
                     + " pixels, so that there is room beside it)";
         }
         keyframes.set(i, keyframes.get(i).withRadius(radius));
@@ -225,7 +225,7 @@ public final class KeyframeTrack {
 
     /** The grid time nearest t: k / STEPS_PER_SECOND. */
     private static double onGrid(double t) {
-        return (double) Decimals.round(t * STEPS_PER_SECOND) / STEPS_PER_SECOND;
+        return (double) PortableMath.round(t * STEPS_PER_SECOND) / STEPS_PER_SECOND;
     }
 
 }

@@ -1,6 +1,7 @@
 package lagrange.lesson;
 
 import lagrange.mode.Decimals;
+import lagrange.mode.PortableMath;
 
 /**
  * Weights written as the lecture's practice problems answer them: over their common denominator
@@ -36,7 +37,7 @@ public final class CommonDenominator {
         }
         StringBuilder text = new StringBuilder("(");
         for (int i = 0; i < weights.length; i++) {
-            text.append(i == 0 ? "" : ", ").append(Decimals.round(weights[i] * common));
+            text.append(i == 0 ? "" : ", ").append(PortableMath.round(weights[i] * common));
         }
         return text.append(common == 1 ? ")" : ")/" + common).toString();
     }
@@ -47,8 +48,8 @@ public final class CommonDenominator {
             return 0;
         }
         for (long q = 1; q <= LARGEST; q++) {
-            double p = Math.rint(w * q);
-            if (Math.abs(p / q - w) <= ULPS * Math.ulp(Math.max(1, Math.abs(w)))) {
+            double p = PortableMath.rint(w * q);
+            if (Math.abs(p / q - w) <= ULPS * PortableMath.ulp(Math.max(1, Math.abs(w)))) {
                 return q;
             }
         }

@@ -5,10 +5,11 @@ import java.math.RoundingMode;
 
 /**
  * Numbers as text, the same on every surface: the texts the JVM's
- * {@code String.format(Locale.ROOT, "%.Nf" / "%.Ne" / "%.Ng", v)} gives, and the long
- * {@code Math.round} gives, computed by {@link BigDecimal} alone. The browser's class library
- * (TeaVM 0.16) has no {@code %e} or {@code %g}, rounds {@code %.Nf} ties its own way and rounds
- * -2.5 to -3; {@code BigDecimal} and {@code Double.toString} behave the same on both.
+ * {@code String.format(Locale.ROOT, "%.Nf" / "%.Ne" / "%.Ng", v)} gives, computed by
+ * {@link BigDecimal} alone. The browser's class library (TeaVM 0.16) has no {@code %e} or
+ * {@code %g} and rounds {@code %.Nf} ties its own way; {@code Double.toString} and the parts of
+ * {@code BigDecimal} used here behave the same on both. ({@link PortableMath#round} is the
+ * JVM's {@code Math.round}, for a whole number shown.)
  *
  * <p>Like the JVM's {@code Formatter}, each routine rounds half up from the digits
  * {@code Double.toString} writes (the shortest that read back to v), not from v's exact binary
@@ -81,17 +82,6 @@ public final class Decimals {
             return scientific(v, kept - 1);
         }
         return sign(v) + rounded.setScale(kept - 1 - exponent, RoundingMode.UNNECESSARY).toPlainString();
-    }
-
-    /**
-     * The long nearest v, a tie going up (towards positive infinity), as the JVM's
-     * {@code Math.round(double)}: round(2.5) is 3, round(-2.5) is -2, NaN is 0, beyond the
-     * range of long the nearest end of it. Exact: v - floor(v) is computed without round-off
-     * where it matters (Sterbenz's lemma), so 0.49999999999999994 is 0.
-     */
-    public static long round(double v) {
-        double below = Math.floor(v);
-        return (long) (v - below >= 0.5 ? below + 1 : below);
     }
 
     /** |v|'s shortest decimal digits, as Double.toString writes them; v is finite. */

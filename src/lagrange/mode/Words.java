@@ -15,7 +15,7 @@ public final class Words {
      * Never through a long, whose range a file's number can leave.
      */
     public static String number(double v) {
-        return v == Math.rint(v) && Math.abs(v) < WHOLE_LIMIT ? Long.toString((long) v) : Double.toString(v);
+        return v == PortableMath.rint(v) && Math.abs(v) < WHOLE_LIMIT ? Long.toString((long) v) : Double.toString(v);
     }
 
     /** (x, y) as a refusal writes a point: "(20, 100)". */

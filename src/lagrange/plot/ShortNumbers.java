@@ -2,6 +2,7 @@ package lagrange.plot;
 
 import java.math.BigDecimal;
 import lagrange.mode.Decimals;
+import lagrange.mode.PortableMath;
 
 /**
  * Numbers written short enough for the pyramid's cells, ten to a row in a 600-pixel window, and
@@ -35,7 +36,7 @@ public final class ShortNumbers {
         if (!Double.isFinite(v)) {
             return Double.toString(v);
         }
-        if (v == Math.rint(v) && size < LARGE) {
+        if (v == PortableMath.rint(v) && size < LARGE) {
             return Long.toString((long) v);
         }
         if (size >= LARGE || size < SMALL) {
@@ -50,7 +51,7 @@ public final class ShortNumbers {
     /** v as a fraction p/q in lowest terms with 1 < q <= 64, if it is one to round-off; else "". */
     public static String fraction(double v) {
         for (int q = 2; q <= LARGEST_DENOMINATOR; q++) {
-            long p = Decimals.round(v * q);
+            long p = PortableMath.round(v * q);
             if (Math.abs(v - (double) p / q) <= ROUND_OFF * Math.max(1, Math.abs(v)) && gcd(Math.abs(p), q) == 1) {
                 return p + "/" + q;
             }

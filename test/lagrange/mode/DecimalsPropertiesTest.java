@@ -54,11 +54,6 @@ class DecimalsPropertiesTest {
                 () -> "v = " + v);
     }
 
-    @Property(tries = TRIES)
-    void roundIsTheJvmsMathRound(@ForAll("numbers") double v) {
-        assertEquals(Math.round(v), Decimals.round(v), () -> "v = " + v);
-    }
-
     /** The same number as the JVM's round(MathContext), whose TeaVM twin leaves a one-digit excess unrounded. */
     @Property(tries = TRIES)
     void significantIsTheJvmsRound(@ForAll("numbers") double v, @ForAll @IntRange(min = 1, max = 20) int count) {
@@ -73,7 +68,7 @@ class DecimalsPropertiesTest {
     }
 
     @Provide
-    Arbitrary<Double> numbers() {
+    static Arbitrary<Double> numbers() {
         Arbitrary<Double> signed = Arbitraries.frequencyOf(List.of(
                 weighted(3, Arbitraries.longs().map(Double::longBitsToDouble)),
                 weighted(3, decimalTies()),

@@ -90,23 +90,6 @@ class DecimalsTest {
 
     @ParameterizedTest
     @CsvSource({
-        "2.5, 3",
-        "-2.5, -2",             // TeaVM's Math.round gives -3
-        "-0.5, 0",
-        "0.49999999999999994, 0",
-        "-1.5000000000000002, -2",
-        "4503599627370497, 4503599627370497",  // 2^52 + 1: already whole
-        "-7.25, -7",
-        "NaN, 0",
-        "1e300, 9223372036854775807",
-        "-Infinity, -9223372036854775808",
-    })
-    void roundIsMathRoundOnTheJvm(double v, long rounded) {
-        assertEquals(rounded, Decimals.round(v));
-    }
-
-    @ParameterizedTest
-    @CsvSource({
         "1.005, 3, 1.01",       // TeaVM's round(new MathContext(3)) leaves 1.005
         "9.995, 3, 10.00",      // a carry keeps the last digit's place
         "12345, 4, 1.235E+4",
