@@ -115,7 +115,7 @@ public final class Decimals {
     }
 
     private static String special(double v) {
-        return Double.isNaN(v) ? "NaN" : v > 0 ? "Infinity" : "-Infinity";
+        return Double.isNaN(v) ? "NaN" : sign(v) + "Infinity";
     }
 
     private static void requireCount(int count, String name) {

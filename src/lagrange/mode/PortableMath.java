@@ -25,11 +25,13 @@ public final class PortableMath {
      * NaN is 0, beyond the range of long the nearest end of it. O(1).
      */
     public static long round(double v) {
+        // The JVM's cast gives 0 for NaN and saturates by itself, so on the JVM these two tests
+        // change nothing (PIT's mutants of them survive); TeaVM's cast throws or wraps instead.
         if (Double.isNaN(v)) {
             return 0;
         }
         double below = Math.floor(v);
-        // exact where it matters: v - floor(v) loses nothing for |v| >= 1 (Sterbenz's lemma), nor below 0.5 in size
+        // exact where it matters: v - floor(v) loses nothing for |v| >= 1 (Sterbenz's lemma) nor in (-1, -0.5)
         double whole = v - below >= 0.5 ? below + 1 : below;
         return whole >= TWO_TO_63 ? Long.MAX_VALUE : (long) Math.max(-TWO_TO_63, whole);
     }
@@ -41,10 +43,8 @@ public final class PortableMath {
      */
     public static double rint(double v) {
         double below = Math.floor(v);
+        // NaN for an infinity or NaN, which then stays v (below)
         double fraction = v - below;
-        if (Double.isNaN(fraction)) {
-            return v;
-        }
         boolean up = fraction > 0.5 || fraction == 0.5 && below % 2 != 0;
         double rounded = up ? below + 1 : below;
         // a zero keeps v's sign, as Math.rint(-0.3) is -0.0

@@ -61,6 +61,8 @@ class PortableMathTest {
         "2.2250738585072014E-308, 4.9E-324",
         "4.450147717014403E-308, 9.9E-324",
         "1e300, 1.487016908477783E284",
+        "0x1p-971, 0x1p-1023",        // the largest exponent whose ulp is subnormal
+        "0x1p-970, 0x1p-1022",
         "1.7976931348623157E308, 1.9958403095347198E292",
         "-Infinity, Infinity",
         "NaN, NaN",
