@@ -1,6 +1,7 @@
 package lagrange.lesson;
 
-import java.util.Locale;
+import lagrange.mode.Decimals;
+import lagrange.mode.PortableMath;
 
 /**
  * Weights written as the lecture's practice problems answer them: over their common denominator
@@ -14,6 +15,8 @@ public final class CommonDenominator {
     static final int LARGEST = 1024;
     /** Units in the last place that a weight computed by Neville's blends may be off its fraction. */
     static final double ULPS = 8;
+    /** Significant digits of a weight that is no small fraction: 0.1376. */
+    private static final int SIGNIFICANT = 4;
 
     private CommonDenominator() {
     }
@@ -34,7 +37,7 @@ public final class CommonDenominator {
         }
         StringBuilder text = new StringBuilder("(");
         for (int i = 0; i < weights.length; i++) {
-            text.append(i == 0 ? "" : ", ").append(Math.round(weights[i] * common));
+            text.append(i == 0 ? "" : ", ").append(PortableMath.round(weights[i] * common));
         }
         return text.append(common == 1 ? ")" : ")/" + common).toString();
     }
@@ -45,8 +48,8 @@ public final class CommonDenominator {
             return 0;
         }
         for (long q = 1; q <= LARGEST; q++) {
-            double p = Math.rint(w * q);
-            if (Math.abs(p / q - w) <= ULPS * Math.ulp(Math.max(1, Math.abs(w)))) {
+            double p = PortableMath.rint(w * q);
+            if (Math.abs(p / q - w) <= ULPS * PortableMath.ulp(Math.max(1, Math.abs(w)))) {
                 return q;
             }
         }
@@ -60,7 +63,7 @@ public final class CommonDenominator {
     private static String decimals(double[] weights) {
         StringBuilder text = new StringBuilder("(");
         for (int i = 0; i < weights.length; i++) {
-            text.append(i == 0 ? "" : ", ").append(String.format(Locale.ROOT, "%.4g", weights[i]));
+            text.append(i == 0 ? "" : ", ").append(Decimals.general(weights[i], SIGNIFICANT));
         }
         return text.append(")").toString();
     }

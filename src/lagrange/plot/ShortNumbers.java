@@ -1,8 +1,8 @@
 package lagrange.plot;
 
 import java.math.BigDecimal;
-import java.math.MathContext;
-import java.util.Locale;
+import lagrange.mode.Decimals;
+import lagrange.mode.PortableMath;
 
 /**
  * Numbers written short enough for the pyramid's cells, ten to a row in a 600-pixel window, and
@@ -36,22 +36,22 @@ public final class ShortNumbers {
         if (!Double.isFinite(v)) {
             return Double.toString(v);
         }
-        if (v == Math.rint(v) && size < LARGE) {
+        if (v == PortableMath.rint(v) && size < LARGE) {
             return Long.toString((long) v);
         }
         if (size >= LARGE || size < SMALL) {
-            String[] parts = String.format(Locale.ROOT, "%.2e", v).split("e");
+            String[] parts = Decimals.scientific(v, 2).split("e");
             return parts[0] + "e" + Integer.parseInt(parts[1]);
         }
         int wholeDigits = (int) Math.floor(Math.log10(size)) + 1;
-        MathContext kept = new MathContext(Math.max(DIGITS, wholeDigits + 1));
-        return new BigDecimal(v).round(kept).stripTrailingZeros().toPlainString();
+        int kept = Math.max(DIGITS, wholeDigits + 1);
+        return Decimals.significant(new BigDecimal(v), kept).stripTrailingZeros().toPlainString();
     }
 
     /** v as a fraction p/q in lowest terms with 1 < q <= 64, if it is one to round-off; else "". */
     public static String fraction(double v) {
         for (int q = 2; q <= LARGEST_DENOMINATOR; q++) {
-            long p = Math.round(v * q);
+            long p = PortableMath.round(v * q);
             if (Math.abs(v - (double) p / q) <= ROUND_OFF * Math.max(1, Math.abs(v)) && gcd(Math.abs(p), q) == 1) {
                 return p + "/" + q;
             }

@@ -1,9 +1,9 @@
 package lagrange.view;
 
+import lagrange.mode.Decimals;
 import lagrange.files.Json;
 import java.io.File;
 import java.util.List;
-import java.util.Locale;
 import lagrange.animation.AnimationModel;
 import lagrange.files.ReadProblem;
 import lagrange.lesson.CommonDenominator;
@@ -144,8 +144,9 @@ public final class Presenter {
             double a = animation.firstTime();
             double b = animation.lastTime();
             double t = animation.time();
-            return String.format(Locale.ROOT, "(t - a)/(b - a) = (%.2f - %.1f)/(%.1f - %.1f) = %.3f", t, a, b, a,
-                    (t - a) / (b - a));
+            return "(t - a)/(b - a) = (" + Decimals.fixed(t, 2) + " - "
+                    + Decimals.fixed(a, 1) + ")/(" + Decimals.fixed(b, 1) + " - "
+                    + Decimals.fixed(a, 1) + ") = " + Decimals.fixed((t - a) / (b - a), 3);
         }
         return "(two keyframes are needed)";
     }

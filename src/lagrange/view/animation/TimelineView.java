@@ -1,7 +1,7 @@
 package lagrange.view.animation;
 
 import java.util.List;
-import java.util.Locale;
+import lagrange.mode.Decimals;
 import lagrange.animation.AnimationModel;
 import lagrange.animation.AnimationStatus;
 import lagrange.animation.Keyframe;
@@ -53,9 +53,9 @@ final class TimelineView {
         g.textFont(fonts.text);
         g.fill(0);
         g.textAlign(Canvas.RIGHT, Canvas.CENTER);
-        g.text(String.format(Locale.ROOT, "%.1f s", animation.firstTime()), (float) line.left() - TICK, y);
+        g.text(Decimals.fixed(animation.firstTime(), 1) + " s", (float) line.left() - TICK, y);
         g.textAlign(Canvas.LEFT, Canvas.CENTER);
-        g.text(String.format(Locale.ROOT, "%.1f s", animation.lastTime()), (float) line.right() + TICK, y);
+        g.text(Decimals.fixed(animation.lastTime(), 1) + " s", (float) line.right() + TICK, y);
         float[] ticks = new float[keyframes.size()];
         for (int i = 0; i < ticks.length; i++) {
             ticks[i] = x(keyframes.get(i).time());

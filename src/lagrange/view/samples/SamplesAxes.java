@@ -1,6 +1,6 @@
 package lagrange.view.samples;
 
-import java.util.Locale;
+import lagrange.mode.Decimals;
 import lagrange.Neville.Method;
 import lagrange.samples.SampledFunction;
 import lagrange.samples.SamplesFrame;
@@ -76,7 +76,7 @@ final class SamplesAxes {
         if (value == 0) {
             return "0";
         }
-        String text = String.format(Locale.ROOT, "%.2f", value);
+        String text = Decimals.fixed(value, 2);
         return text.replaceAll("0+$", "").replaceAll("\\.$", "");
     }
 
