@@ -3,7 +3,7 @@ package lagrange.page;
 /**
  * The page's style sheet, written into the page so that it needs no other file: one column no
  * wider than a snapshot and its margins, pictures never wider than their natural width nor the
- * screen, the system's own fonts (none from the network), and a print style for the lecture's
+ * screen, tables that scroll rather than widen the column, the system's own fonts (none from the network), and a print style for the lecture's
  * printouts: black on white, no picture split across two sheets.
  */
 final class PageStyle {
@@ -16,7 +16,7 @@ final class PageStyle {
             header { overflow: hidden; border-bottom: 1px solid #ccc; margin-bottom: 1rem; }
             h1 { font-size: 1.6rem; line-height: 1.25; margin: 0 0 .5rem; }
             h2 { font-size: 1.3rem; margin: 2rem 0 .5rem; }
-            h3, h4, h5 { font-size: 1.05rem; margin: 1.25rem 0 .25rem; }
+            h3, h4, h5, h6 { font-size: 1.05rem; margin: 1.25rem 0 .25rem; }
             .face { float: right; margin: 0 0 .75rem 1rem; max-width: 30%; max-height: 12rem;
                     width: auto; height: auto; border: 1px solid #ccc; }
             .name { font-size: 1.2rem; font-weight: 600; margin: 0; }
@@ -30,11 +30,14 @@ final class PageStyle {
             code, pre { font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-size: .92em; }
             pre { background: #f4f4f4; padding: .6rem .8rem; overflow-x: auto; white-space: pre-wrap; }
             a { color: #0645ad; overflow-wrap: anywhere; }
+            table { border-collapse: collapse; display: block; max-width: 100%; overflow-x: auto; margin: .75rem 0; }
+            th, td { border: 1px solid #ccc; padding: .2rem .5rem; }
+            blockquote { margin: .75rem 0; padding-left: .8rem; border-left: 3px solid #ccc; }
             @media print {
               body { max-width: none; padding: 0; font-size: 11pt; color: #000; }
               a { color: #000; }
               h2 { break-after: avoid; }
-              figure, pre, li { break-inside: avoid; }
+              figure, pre, li, tr { break-inside: avoid; }
               figure img { max-height: 16cm; width: auto; }
             }
             """;
