@@ -130,8 +130,21 @@
     </resources>
     <testResources>
       <testResource>
+        <!-- beside the properties, the fuzz targets' corpus: each input a fuzz run ever found, in
+             test/lagrange/fuzz/<Target>Inputs/<method>/, which every run replays (Jazzer's
+             regression mode) -->
         <directory>test</directory>
-        <includes><include>*.properties</include></includes>
+        <includes>
+          <include>*.properties</include>
+          <include>lagrange/fuzz/*Inputs/**</include>
+        </includes>
+      </testResource>
+      <!-- the seeds of the corpus are the files the program ships, taken where they lie, so that
+           they never fall behind them -->
+      <testResource>
+        <directory>data</directory>
+        <includes><include>explanation.md</include></includes>
+        <targetPath>lagrange/fuzz/ExplanationFuzzTestInputs/explanationToHtml</targetPath>
       </testResource>
     </testResources>
     <plugins>
@@ -158,7 +171,31 @@
           <systemPropertyVariables>
             <java.util.logging.config.file>${project.basedir}/test/logging.properties</java.util.logging.config.file>
           </systemPropertyVariables>
+          <!-- the fuzz targets run in a JVM of their own (below): Jazzer's agent, which they
+               install, then stays out of every other test's classes -->
+          <excludes><exclude>lagrange/fuzz/**</exclude></excludes>
         </configuration>
+        <executions>
+          <execution>
+            <!-- every fuzz target on its corpus (Jazzer's regression mode); JAZZER_FUZZ=1 with
+                 -Dtest=Target fuzzes one instead (.ci/run, TESTING.md) -->
+            <id>fuzz-corpus</id>
+            <goals><goal>test</goal></goals>
+            <configuration>
+              <excludes combine.self="override"/>
+              <!-- the agent appends to the boot class path, which class data sharing would warn of -->
+              <argLine>-Xshare:off</argLine>
+              <includes><include>lagrange/fuzz/*FuzzTest.java</include></includes>
+              <!-- findings and the fuzzer's own corpus under target/, never in the sources -->
+              <systemPropertyVariables>
+                <jazzer.internal.basedir>${project.build.directory}/fuzz</jazzer.internal.basedir>
+                <!-- coverage of our readers and of the Markdown library they hand the text to,
+                     which the fuzzer would otherwise not see into -->
+                <jazzer.instrument>lagrange.**,org.commonmark.**</jazzer.instrument>
+              </systemPropertyVariables>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

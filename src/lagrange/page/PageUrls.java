@@ -29,8 +29,8 @@ final class PageUrls implements UrlSanitizer {
     @Override
     public String sanitizeImageUrl(String url) {
         String scheme = scheme(url);
-        boolean besideThePage = scheme.isEmpty() && !asBrowserReads(url).startsWith("//")
-                && !asBrowserReads(url).startsWith("\\\\");
+        // a browser reads \ as / in a web address, and //host (or /\host) is another server
+        boolean besideThePage = scheme.isEmpty() && !asBrowserReads(url).replace('\\', '/').startsWith("//");
         return besideThePage || scheme.equals("data") && PICTURE_DATA.matcher(asBrowserReads(url)).matches() ? url : "";
     }
 
