@@ -21,11 +21,13 @@ public record Arguments(int width, int height, boolean present, int display, Opt
     public static final int LARGEST = 10_000;
     /** The lesson --lesson alone opens: the lecture's, shipped in data/. */
     public static final String LECTURE_LESSON = "lesson";
+    /** The refusal of an empty argument (a shell's {@code ""}), which names no file. */
+    static final String EMPTY = "an empty argument (\"\"): give the name of a file to open, or an option";
 
     /**
      * @throws IllegalArgumentException naming the argument that is not one of these, a size that is
      *     not two whole numbers from {@link #SMALLEST} to {@link #LARGEST}, a display that is not a
-     *     whole number from 1, --size with --present, or a second file
+     *     whole number from 1, --size with --present, a second file, or an empty argument
      */
     public static Arguments parse(List<String> arguments) {
         int width = DEFAULT_SIZE;
@@ -37,7 +39,10 @@ public record Arguments(int width, int height, boolean present, int display, Opt
         boolean page = false;
         Optional<String> file = Optional.empty();
         for (String argument : arguments) {
-            if (argument.startsWith("--size=")) {
+            if (argument.isEmpty()) {
+                // found by ArgumentsFuzzTest: two were taken as two files, and the refusal named neither
+                throw new IllegalArgumentException(EMPTY);
+            } else if (argument.startsWith("--size=")) {
                 int[] size = size(argument.substring("--size=".length()), argument);
                 width = size[0];
                 height = size[1];

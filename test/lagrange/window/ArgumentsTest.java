@@ -67,6 +67,16 @@ class ArgumentsTest {
     }
 
     @Test
+    void anEmptyArgumentIsRefusedAsOne() {
+        // ArgumentsFuzzTestInputs/commandLine/empty-arguments-as-two-files: "one file at a time:  and "
+        assertEquals(Arguments.EMPTY, assertThrows(IllegalArgumentException.class,
+                () -> Arguments.parse(List.of("", ""))).getMessage());
+        assertEquals(Arguments.EMPTY, assertThrows(IllegalArgumentException.class,
+                () -> Arguments.parse(List.of("--page", ""))).getMessage());
+        assertTrue(Arguments.EMPTY.startsWith("an empty argument (\"\")"));
+    }
+
+    @Test
     void theMessagesSayWhatIsWrong() {
         assertEquals("--size=12.5x600: \"12.5\" is not a whole number",
                 assertThrows(IllegalArgumentException.class, () -> Arguments.parse(List.of("--size=12.5x600"))).getMessage());
