@@ -146,6 +146,11 @@
         <includes><include>explanation.md</include></includes>
         <targetPath>lagrange/fuzz/ExplanationFuzzTestInputs/explanationToHtml</targetPath>
       </testResource>
+      <testResource>
+        <directory>data</directory>
+        <includes><include>author.json</include></includes>
+        <targetPath>lagrange/fuzz/AuthorFuzzTestInputs/authorOnThePage</targetPath>
+      </testResource>
     </testResources>
     <plugins>
       <plugin>

@@ -34,10 +34,10 @@ public final class PageEntries {
         return List.of(author.title(), author.name(), author.email(), author.problem());
     }
 
-    /** The whole page for an author.json of these bytes, with no face, snapshot, source or explanation. */
-    public static String pageOfAuthor(byte[] authorJson) {
-        PageAuthor author = PageAuthor.read(withAuthor(authorJson));
-        return PageHtml.html(new PageHtml.Content(author, null, "", List.of(), 0, false, null));
+    /** The whole page for this author, with no face, snapshot, source or explanation. */
+    public static String pageOf(String title, String name, String email, String problem) {
+        return PageHtml.html(new PageHtml.Content(new PageAuthor(title, name, email, problem), null, "", List.of(), 0,
+                false, null));
     }
 
     /** The page's defaults, which an author.json that gives none leaves: title, name. */
