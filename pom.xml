@@ -151,6 +151,32 @@
         <includes><include>author.json</include></includes>
         <targetPath>lagrange/fuzz/AuthorFuzzTestInputs/authorOnThePage</targetPath>
       </testResource>
+      <!-- every example and lesson page seeds the file of any mode; each mode's own seed it -->
+      <testResource>
+        <directory>data</directory>
+        <includes><include>examples/*.json</include><include>lesson/*.json</include></includes>
+        <targetPath>lagrange/fuzz/SnapshotFuzzTestInputs/anyFile</targetPath>
+      </testResource>
+      <testResource>
+        <directory>data</directory>
+        <includes><include>examples/1-*.json</include><include>examples/4-*.json</include><include>examples/5-*.json</include><include>examples/6-*.json</include><include>lesson/0*.json</include><include>lesson/16-*.json</include><include>lesson/17-*.json</include><include>lesson/18-*.json</include><include>lesson/19-*.json</include></includes>
+        <targetPath>lagrange/fuzz/SnapshotFuzzTestInputs/plotSnapshot</targetPath>
+      </testResource>
+      <testResource>
+        <directory>data</directory>
+        <includes><include>examples/7-*.json</include><include>lesson/10-*.json</include><include>lesson/12-*.json</include><include>lesson/13-*.json</include><include>lesson/20-*.json</include></includes>
+        <targetPath>lagrange/fuzz/SnapshotFuzzTestInputs/curveSnapshot</targetPath>
+      </testResource>
+      <testResource>
+        <directory>data</directory>
+        <includes><include>examples/2-*.json</include><include>examples/3-*.json</include><include>lesson/11-*.json</include><include>lesson/14-*.json</include><include>lesson/15-*.json</include></includes>
+        <targetPath>lagrange/fuzz/SnapshotFuzzTestInputs/animationSnapshot</targetPath>
+      </testResource>
+      <testResource>
+        <directory>data</directory>
+        <includes><include>examples/8-*.json</include><include>examples/9-*.json</include></includes>
+        <targetPath>lagrange/fuzz/SnapshotFuzzTestInputs/samplesSnapshot</targetPath>
+      </testResource>
     </testResources>
     <plugins>
       <plugin>
