@@ -151,6 +151,11 @@
         <includes><include>author.json</include></includes>
         <targetPath>lagrange/fuzz/AuthorFuzzTestInputs/authorOnThePage</targetPath>
       </testResource>
+      <testResource>
+        <directory>data/lesson</directory>
+        <includes><include>*.json</include></includes>
+        <targetPath>lagrange/fuzz/LessonPageFuzzTestInputs/lessonPage</targetPath>
+      </testResource>
       <!-- every example and lesson page seeds the file of any mode; each mode's own seed it -->
       <testResource>
         <directory>data</directory>
@@ -216,7 +221,7 @@
               <excludes combine.self="override"/>
               <!-- the agent appends to the boot class path, which class data sharing would warn of -->
               <argLine>-Xshare:off</argLine>
-              <includes><include>lagrange/fuzz/*FuzzTest.java</include></includes>
+              <includes><include>lagrange/fuzz/*Test.java</include></includes>
               <!-- findings and the fuzzer's own corpus under target/, never in the sources -->
               <systemPropertyVariables>
                 <jazzer.internal.basedir>${project.build.directory}/fuzz</jazzer.internal.basedir>
