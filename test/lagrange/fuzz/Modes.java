@@ -8,20 +8,20 @@ import lagrange.files.Snapshot;
 import lagrange.mode.Area;
 import lagrange.plot.FunctionPlot;
 import lagrange.samples.FunctionSamples;
-import lagrange.sketch.Fonts;
-import lagrange.sketch.Header;
-import lagrange.sketch.NumberedDisk;
-import lagrange.sketch.Sketch;
-import lagrange.sketch.View;
-import lagrange.sketch.animation.AnimationView;
-import lagrange.sketch.curve.SubdivisionCurveView;
-import lagrange.sketch.plot.FunctionPlotView;
-import lagrange.sketch.samples.FunctionSamplesView;
+import lagrange.view.Fonts;
+import lagrange.view.Header;
+import lagrange.view.NumberedDisk;
+import lagrange.view.View;
+import lagrange.view.animation.AnimationView;
+import lagrange.view.curve.SubdivisionCurveView;
+import lagrange.view.plot.FunctionPlotView;
+import lagrange.view.samples.FunctionSamplesView;
+import lagrange.window.Layout;
 
 /**
- * The four modes as the window makes them (the same sizes, the same area for points), fresh for
- * each file, with the views that write their snapshots: what a file opens into, and what the
- * sketch would save of it with 'p'. The one place the fuzz targets name the views' package.
+ * The four modes as the window makes them (the stage's size, the same area for points), fresh
+ * for each file, with the views that write their snapshots (lagrange.view, no renderer): what a
+ * file opens into, and what the sketch would save of it with 'p'.
  */
 final class Modes {
 
@@ -44,9 +44,9 @@ final class Modes {
 
     /** Restores the snapshot into a fresh mode of its kind, as the window's Opener does. */
     static Restored restore(Snapshot snapshot) {
-        Area points = Header.freeArea(Sketch.SIZE, Sketch.SIZE, NumberedDisk.DIAMETER / 2);
+        Area points = Header.freeArea(Layout.STAGE, Layout.STAGE, NumberedDisk.DIAMETER / 2);
         if (snapshot instanceof Snapshot.Plot plot) {
-            FunctionPlot mode = new FunctionPlot(Sketch.SIZE, points);
+            FunctionPlot mode = new FunctionPlot(Layout.STAGE, points);
             return new Restored(new FunctionPlotView(mode, FONTS), mode.restore(plot.state()));
         }
         if (snapshot instanceof Snapshot.Curve curve) {
@@ -57,8 +57,8 @@ final class Modes {
             FunctionSamples mode = new FunctionSamples(points);
             return new Restored(new FunctionSamplesView(mode, FONTS), mode.restore(samples.state()));
         }
-        AnimationModel mode = AnimationView.model(Sketch.SIZE, Sketch.SIZE);
-        return new Restored(new AnimationView(mode, FONTS, Sketch.SIZE, Sketch.SIZE),
+        AnimationModel mode = AnimationView.model(Layout.STAGE, Layout.STAGE);
+        return new Restored(new AnimationView(mode, FONTS, Layout.STAGE, Layout.STAGE),
                 mode.restore(((Snapshot.Animation) snapshot).state()));
     }
 
