@@ -16,6 +16,9 @@
     <jmh.version>1.37</jmh.version>
     <commonmark.version>0.33.0</commonmark.version>
     <jazzer.version>0.30.0</jazzer.version>
+    <!-- where the fuzz targets' Surefire run reports, below target/: .ci/run's fuzzing gives
+         its own (-Dfuzz.reports=fuzz/reports), so that the closing count stays the test command's -->
+    <fuzz.reports>surefire-reports</fuzz.reports>
     <!-- the classes the mutation profile mutates; narrow it while working on a few:
          mvn -q -Pmutation verify -Dpit.classes='lagrange.plot.*' -->
     <pit.classes>lagrange.*</pit.classes>
@@ -221,6 +224,7 @@
               <excludes combine.self="override"/>
               <!-- the agent appends to the boot class path, which class data sharing would warn of -->
               <argLine>-Xshare:off</argLine>
+              <reportsDirectory>${project.build.directory}/${fuzz.reports}</reportsDirectory>
               <includes><include>lagrange/fuzz/*Test.java</include></includes>
               <!-- findings and the fuzzer's own corpus under target/, never in the sources -->
               <systemPropertyVariables>
@@ -392,6 +396,9 @@
                 <param>lagrange.bench.*</param>
                 <!-- runs a browser: seconds a run, and the writer's unit tests cover the same code -->
                 <param>lagrange.page.*BrowserTest</param>
+                <!-- install Jazzer's agent into the minion; the unit tests of what they read
+                     (ExplanationTest, PageUrlsTest, ArgumentsTest, the files' tests) kill the mutants -->
+                <param>lagrange.fuzz.*</param>
               </excludedTestClasses>
               <mutators><mutator>DEFAULTS</mutator></mutators>
               <mutationThreshold>90</mutationThreshold>
