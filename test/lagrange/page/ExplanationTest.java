@@ -49,6 +49,8 @@ class ExplanationTest {
                 Explanation.html("# A\n## B ##\n### C _c_\n#### D\n##### E\n###### F\n\n#G"));
         assertEquals("<p>x</p>\n<h3>T</h3>\n<p>y</p>\n", Explanation.html("x\n# T\ny"), "a heading ends a paragraph");
         assertEquals("<h3>U</h3>\n", Explanation.html("U\n==="), "an underlined heading is a # heading");
+        assertEquals("<ul>\n<li>\n<h3>H</h3>\n</li>\n<li>b</li>\n</ul>\n", Explanation.html("- # H\n- b"),
+                "a heading in an item on its own line, as CommonMark writes every block");
     }
 
     @ParameterizedTest
