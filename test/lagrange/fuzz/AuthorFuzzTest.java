@@ -16,7 +16,7 @@ import org.junit.jupiter.api.extension.ExtendWith;
 
 /**
  * data/author.json, any bytes, as the project page reads and shows it. Either it is read whole,
- * or its problem names the field, the character or the byte; and the page shows the title, the
+ * or its problem names the field, the character, the byte, or the bound or encoding it broke; and the page shows the title, the
  * name, the email and the problem as text, exactly, in a page whose elements and attributes are
  * those of the page of a plain author with the same parts (an email linked or not, a problem or
  * none): nothing in the file makes an element, an attribute or a link of its own.
@@ -24,10 +24,9 @@ import org.junit.jupiter.api.extension.ExtendWith;
 @ExtendWith(QuietReplay.class)
 class AuthorFuzzTest {
 
-    /** How a problem says where: a field by name, a character or byte by its place, or the whole file. */
-    private static final Pattern NAMES_WHERE = Pattern.compile(
-            "data/author\\.json(: \"(title|name|email)\" .*| could not be read: .*(character|byte|offset) \\d+.*"
-                    + "| is not a JSON object \\{\\.\\.\\.\\})", Pattern.DOTALL);
+    /** A problem of a field names it; the page's other problems say the whole file's ({@link Refusals}). */
+    private static final Pattern FIELD = Pattern.compile("data/author\\.json: \"(title|name|email)\" .*", Pattern.DOTALL);
+    private static final String UNREADABLE = "data/author.json could not be read: ";
     /** The page's own test of an address its mailto link may carry (PageHtml.ADDRESS). */
     private static final Pattern ADDRESS = Pattern.compile("[^\\s@<>\"'?#&%]+@[^\\s@<>\"'?#&%]+");
 
@@ -38,7 +37,10 @@ class AuthorFuzzTest {
         String name = author.get(1);
         String email = author.get(2);
         String problem = author.get(3);
-        assertTrue(problem.isEmpty() || NAMES_WHERE.matcher(problem).matches(), "a problem that names nothing: " + problem);
+        assertTrue(problem.isEmpty() || FIELD.matcher(problem).matches()
+                || problem.equals("data/author.json is not a JSON object {...}")
+                || problem.startsWith(UNREADABLE) && Refusals.namesAPlaceOrABound(problem.substring(UNREADABLE.length())),
+                "a problem that names nothing: " + problem);
         Document page = Jsoup.parse(PageEntries.pageOf(title, name, email, problem));
         boolean linked = ADDRESS.matcher(email).matches();
         Document plain = Jsoup.parse(PageEntries.pageOf("T", "N", email.isEmpty() ? "" : linked ? "a@b" : "a b",

@@ -26,6 +26,7 @@ class FuzzOraclesTest {
         Refusals.namesWhere(new ReadProblem("constraints[1].y", "is missing"), PLOT);
         Refusals.namesWhere(new ReadProblem("", "is not valid JSON at character 9: ',' expected"), null);
         Refusals.namesWhere(new ReadProblem("", "is not UTF-8 text: byte 0xC8 at offset 3 is no UTF-8 character"), null);
+        Refusals.namesWhere(new ReadProblem("", "is UTF-16 text: save it as UTF-8"), null);
         assertThrows(AssertionFailedError.class, () -> Refusals.namesWhere(new ReadProblem("", "is bad"), null));
         assertThrows(AssertionFailedError.class, () -> Refusals.namesWhere(new ReadProblem("probe", "is 3"), PLOT));
         assertThrows(AssertionFailedError.class,

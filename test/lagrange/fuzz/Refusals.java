@@ -34,7 +34,7 @@ final class Refusals {
      */
     static void namesWhere(ReadProblem problem, Object tree) {
         if (problem.field().isEmpty()) {
-            assertTrue(WHOLE_FILE.matcher(problem.getMessage()).matches(), "a problem that names no place: " + problem);
+            assertTrue(namesAPlaceOrABound(problem.getMessage()), "a problem that names no place: " + problem);
             return;
         }
         Object at = tree;
@@ -59,6 +59,11 @@ final class Refusals {
                 at = items.get(i);
             }
         }
+    }
+
+    /** Whether a problem of a whole file says where, or which bound or encoding it broke. */
+    static boolean namesAPlaceOrABound(String message) {
+        return WHOLE_FILE.matcher(message).matches();
     }
 
     /** Fails unless the mode's refusal starts with the name of a field of the file. */
