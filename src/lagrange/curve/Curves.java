@@ -65,6 +65,9 @@ public final class Curves {
             case 'j', 'J' -> toggle(Scheme.J_SPLINE);
             case 'c', 'C' -> toggle(Scheme.CATMULL_ROM);
             case 'g', 'G' -> {
+                if (!settings.shows(Scheme.GLOBAL) && points.size() > GlobalCurve.MOST_POINTS) {
+                    return GlobalCurve.TOO_MANY;
+                }
                 toggle(Scheme.GLOBAL);
                 globalWasOutside = false;
             }

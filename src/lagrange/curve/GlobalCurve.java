@@ -19,6 +19,16 @@ final class GlobalCurve {
     static final int SAMPLES = 600;
     /** Even with many edges each gets a few samples, so that its arc is not a chord. */
     static final int MIN_SAMPLES_PER_EDGE = 8;
+    /**
+     * The most points the global polynomial goes through. It costs O(n^2) a sample for at least
+     * 8 samples an edge, O(n^3) in all: milliseconds at 100 points, minutes at the 1,000 a file
+     * may hold (found by SnapshotFuzzTest's seed of 1,000 points), each frame a point moves; and
+     * long before that it swings out of any window. The curve mode keeps to it (SubdivisionCurve).
+     */
+    static final int MOST_POINTS = 100;
+    /** Why the global polynomial is not shown with more points. */
+    static final String TOO_MANY = "the global polynomial goes through at most " + MOST_POINTS
+            + " points: g hides it, then add more";
 
     private double[] ts = new double[0];
     private double[] xs = new double[0];

@@ -51,7 +51,8 @@ public final class SubdivisionCurve implements Mode {
      * Opens a saved curve: its points, level and schemes, as the file gives them where the curve
      * can show them: a point off the stage is refused, one on the stage but outside the area is
      * moved in and {@link #message()} says so ({@link Placement}); a level outside
-     * 0..{@link Subdivision#MAX_LEVELS} or an s outside -1..3 is refused. Returns "" or what
+     * 0..{@link Subdivision#MAX_LEVELS}, an s outside -1..3, or the global polynomial shown
+     * through more than {@link GlobalCurve#MOST_POINTS} points is refused. Returns "" or what
      * was refused; a refused state changes nothing. It applies what this curve holds; the
      * state's parametrization, J-spline and global curve are for the schemes that draw them.
      */
@@ -59,6 +60,10 @@ public final class SubdivisionCurve implements Mode {
         if (state.levels() < 0 || state.levels() > Subdivision.MAX_LEVELS) {
             return "levels is " + state.levels() + ": the level of subdivision stays between 0 and "
                     + Subdivision.MAX_LEVELS;
+        }
+        if (state.global() && state.points().size() > GlobalCurve.MOST_POINTS) {
+            return "global is true with " + state.points().size() + " points: the global polynomial goes through at most "
+                    + GlobalCurve.MOST_POINTS;
         }
         String refused = state.jSpline().map(j -> CurveSettings.refusal(j.s())).orElse("");
         Placement placement = new Placement(area, "points");
@@ -102,6 +107,10 @@ public final class SubdivisionCurve implements Mode {
         int grabbed = pointAt(x, y);
         if (grabbed < 0 && !area.contains(x, y, GRAB_RADIUS)) {
             notice = OUTSIDE;
+            return;
+        }
+        if (grabbed < 0 && settings.shows(Scheme.GLOBAL) && points.size() >= GlobalCurve.MOST_POINTS) {
+            notice = GlobalCurve.TOO_MANY;
             return;
         }
         if (grabbed < 0) {

@@ -17,7 +17,7 @@ import org.junit.jupiter.api.extension.ExtendWith;
 
 /**
  * A snapshot or an example, any bytes, opened as the window opens it: read (Json, then
- * SnapshotReader) and restored into a fresh mode. Within the budget, it is refused where it is
+ * SnapshotReader), restored into a fresh mode and drawn once. Within the budget, it is refused where it is
  * wrong ({@link Refusals}), or it opens to a state whose own snapshot, written as the sketch
  * writes it, opens again to the same state. {@link #anyFile} takes the bytes as a file of any
  * mode; each mode's own target reads them as JSON and sets the mode to its own, so that its
@@ -83,7 +83,12 @@ class SnapshotFuzzTest {
     static void opens(Object tree) throws Exception {
         Modes.Restored opened;
         try {
-            opened = Budget.within("opening the file", () -> Modes.restore(SnapshotReader.read(tree)));
+            // opened and drawn once, as the window's first frame after 'o' computes what the mode shows
+            opened = Budget.within("opening the file and drawing it", () -> {
+                Modes.Restored restored = Modes.restore(SnapshotReader.read(tree));
+                restored.view().draw(BlankCanvas.of());
+                return restored;
+            });
         } catch (ReadProblem wrong) {
             Refusals.namesWhere(wrong, tree);
             return;
@@ -96,7 +101,9 @@ class SnapshotFuzzTest {
         Snapshot again = SnapshotReader.read(Json.parse(snapshot));
         Modes.Restored reopened = Modes.restore(again);
         assertEquals("", reopened.refusal(), "its own snapshot refused: " + snapshot);
-        assertEquals(snapshot, reopened.written(), "opened from " + Json.write(tree));
+        // the message is made only on a failure, and from the tree as Java prints it: a tree read from a file
+        // may hold numbers no JSON writes (1e999 in a field no reader reads, found by samplesSnapshot)
+        assertEquals(snapshot, reopened.written(), () -> "opened from " + tree);
     }
 
     private static synchronized File scratch(byte[] bytes) throws IOException {
