@@ -22,13 +22,17 @@ class GlobalCurveLimitTest {
     private static final Area AREA = new Area(10, 122, 590, 520);
     private final SubdivisionCurve curve = new SubdivisionCurve(AREA);
 
-    /** n points on a zigzag inside the area, none on its neighbour. */
+    /** n points on a zigzag inside the area, the first 100 each farther than a grab from every other. */
     private static List<CurveState.Point> points(int n) {
         List<CurveState.Point> points = new ArrayList<>();
         for (int i = 0; i < n; i++) {
-            points.add(new CurveState.Point(20 + i * 0.5, i % 2 == 0 ? 200 : 400));
+            points.add(new CurveState.Point(x(i), i % 2 == 0 ? 200 : 400));
         }
         return points;
+    }
+
+    private static double x(int i) {
+        return 20 + i % 100 * 5.5;
     }
 
     private static CurveState state(int n, boolean global) {
@@ -69,8 +73,11 @@ class GlobalCurveLimitTest {
         curve.release();
         assertEquals(GlobalCurve.MOST_POINTS, curve.size());
         assertEquals(GlobalCurve.TOO_MANY, curve.message());
-        curve.press(20, 200);
-        assertTrue(curve.held() >= 0, "a click on a point still takes it");
+        curve.press(x(0), 200);
+        assertEquals(0, curve.held(), "a click on a point still takes it, the first too");
+        curve.release();
+        curve.press(x(4), 200);
+        assertEquals(4, curve.held());
         curve.release();
         curve.key('g', 0, 0);
         curve.press(500, 300);

@@ -86,7 +86,7 @@ class SnapshotFuzzTest {
             // opened and drawn once, as the window's first frame after 'o' computes what the mode shows
             opened = Budget.within("opening the file and drawing it", () -> {
                 Modes.Restored restored = Modes.restore(SnapshotReader.read(tree));
-                restored.view().draw(BlankCanvas.of());
+                restored.view().draw(new BlankCanvas());
                 return restored;
             });
         } catch (ReadProblem wrong) {
