@@ -226,6 +226,8 @@
               <argLine>-Xshare:off</argLine>
               <reportsDirectory>${project.build.directory}/${fuzz.reports}</reportsDirectory>
               <includes><include>lagrange/fuzz/*Test.java</include></includes>
+              <!-- mvn test -Dtest=SomeOtherTest runs that test in the first run, and none here -->
+              <failIfNoSpecifiedTests>false</failIfNoSpecifiedTests>
               <!-- findings and the fuzzer's own corpus under target/, never in the sources -->
               <systemPropertyVariables>
                 <jazzer.internal.basedir>${project.build.directory}/fuzz</jazzer.internal.basedir>
