@@ -14,6 +14,11 @@
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <processing.version>4.5.7</processing.version>
     <jmh.version>1.37</jmh.version>
+    <commonmark.version>0.33.0</commonmark.version>
+    <jazzer.version>0.30.0</jazzer.version>
+    <!-- where the fuzz targets' Surefire run reports, below target/: .ci/run's fuzzing gives
+         its own (-Dfuzz.reports=fuzz/reports), so that the closing count stays the test command's -->
+    <fuzz.reports>surefire-reports</fuzz.reports>
     <!-- the classes the mutation profile mutates; narrow it while working on a few:
          mvn -q -Pmutation verify -Dpit.classes='lagrange.plot.*' -->
     <pit.classes>lagrange.*</pit.classes>
@@ -69,6 +74,44 @@
       <version>${jmh.version}</version>
       <scope>test</scope>
     </dependency>
+    <dependency>
+      <!-- data/explanation.md read as CommonMark, with GitHub's tables (lagrange.page.Explanation) -->
+      <groupId>org.commonmark</groupId>
+      <artifactId>commonmark</artifactId>
+      <version>${commonmark.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.commonmark</groupId>
+      <artifactId>commonmark-ext-gfm-tables</artifactId>
+      <version>${commonmark.version}</version>
+    </dependency>
+    <dependency>
+      <!-- the fuzz targets (test/lagrange/fuzz): JUnit's @FuzzTest replays the corpus in every
+           run, and fuzzes one target when JAZZER_FUZZ=1 (.ci/run, TESTING.md) -->
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-junit</artifactId>
+      <version>${jazzer.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer</artifactId>
+      <version>${jazzer.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-api</artifactId>
+      <version>${jazzer.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <!-- a real HTML parser, for what the fuzz targets check of the page's HTML -->
+      <groupId>org.jsoup</groupId>
+      <artifactId>jsoup</artifactId>
+      <version>1.24.1</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>
@@ -90,8 +133,57 @@
     </resources>
     <testResources>
       <testResource>
+        <!-- beside the properties, the fuzz targets' corpus: each input a fuzz run ever found, in
+             test/lagrange/fuzz/<Target>Inputs/<method>/, which every run replays (Jazzer's
+             regression mode) -->
         <directory>test</directory>
-        <includes><include>*.properties</include></includes>
+        <includes>
+          <include>*.properties</include>
+          <include>lagrange/fuzz/*Inputs/**</include>
+        </includes>
+      </testResource>
+      <!-- the seeds of the corpus are the files the program ships, taken where they lie, so that
+           they never fall behind them -->
+      <testResource>
+        <directory>data</directory>
+        <includes><include>explanation.md</include></includes>
+        <targetPath>lagrange/fuzz/ExplanationFuzzTestInputs/explanationToHtml</targetPath>
+      </testResource>
+      <testResource>
+        <directory>data</directory>
+        <includes><include>author.json</include></includes>
+        <targetPath>lagrange/fuzz/AuthorFuzzTestInputs/authorOnThePage</targetPath>
+      </testResource>
+      <testResource>
+        <directory>data/lesson</directory>
+        <includes><include>*.json</include></includes>
+        <targetPath>lagrange/fuzz/LessonPageFuzzTestInputs/lessonPage</targetPath>
+      </testResource>
+      <!-- every example and lesson page seeds the file of any mode; each mode's own seed it -->
+      <testResource>
+        <directory>data</directory>
+        <includes><include>examples/*.json</include><include>lesson/*.json</include></includes>
+        <targetPath>lagrange/fuzz/SnapshotFuzzTestInputs/anyFile</targetPath>
+      </testResource>
+      <testResource>
+        <directory>data</directory>
+        <includes><include>examples/1-*.json</include><include>examples/4-*.json</include><include>examples/5-*.json</include><include>examples/6-*.json</include><include>lesson/0*.json</include><include>lesson/16-*.json</include><include>lesson/17-*.json</include><include>lesson/18-*.json</include><include>lesson/19-*.json</include></includes>
+        <targetPath>lagrange/fuzz/SnapshotFuzzTestInputs/plotSnapshot</targetPath>
+      </testResource>
+      <testResource>
+        <directory>data</directory>
+        <includes><include>examples/7-*.json</include><include>lesson/10-*.json</include><include>lesson/12-*.json</include><include>lesson/13-*.json</include><include>lesson/20-*.json</include></includes>
+        <targetPath>lagrange/fuzz/SnapshotFuzzTestInputs/curveSnapshot</targetPath>
+      </testResource>
+      <testResource>
+        <directory>data</directory>
+        <includes><include>examples/2-*.json</include><include>examples/3-*.json</include><include>lesson/11-*.json</include><include>lesson/14-*.json</include><include>lesson/15-*.json</include></includes>
+        <targetPath>lagrange/fuzz/SnapshotFuzzTestInputs/animationSnapshot</targetPath>
+      </testResource>
+      <testResource>
+        <directory>data</directory>
+        <includes><include>examples/8-*.json</include><include>examples/9-*.json</include></includes>
+        <targetPath>lagrange/fuzz/SnapshotFuzzTestInputs/samplesSnapshot</targetPath>
       </testResource>
     </testResources>
     <plugins>
@@ -118,7 +210,34 @@
           <systemPropertyVariables>
             <java.util.logging.config.file>${project.basedir}/test/logging.properties</java.util.logging.config.file>
           </systemPropertyVariables>
+          <!-- the fuzz targets run in a JVM of their own (below): Jazzer's agent, which they
+               install, then stays out of every other test's classes -->
+          <excludes><exclude>lagrange/fuzz/**</exclude></excludes>
         </configuration>
+        <executions>
+          <execution>
+            <!-- every fuzz target on its corpus (Jazzer's regression mode); JAZZER_FUZZ=1 with
+                 -Dtest=Target fuzzes one instead (.ci/run, TESTING.md) -->
+            <id>fuzz-corpus</id>
+            <goals><goal>test</goal></goals>
+            <configuration>
+              <excludes combine.self="override"/>
+              <!-- the agent appends to the boot class path, which class data sharing would warn of -->
+              <argLine>-Xshare:off</argLine>
+              <reportsDirectory>${project.build.directory}/${fuzz.reports}</reportsDirectory>
+              <includes><include>lagrange/fuzz/*Test.java</include></includes>
+              <!-- mvn test -Dtest=SomeOtherTest runs that test in the first run, and none here -->
+              <failIfNoSpecifiedTests>false</failIfNoSpecifiedTests>
+              <!-- findings and the fuzzer's own corpus under target/, never in the sources -->
+              <systemPropertyVariables>
+                <jazzer.internal.basedir>${project.build.directory}/fuzz</jazzer.internal.basedir>
+                <!-- coverage of our readers and of the Markdown library they hand the text to,
+                     which the fuzzer would otherwise not see into -->
+                <jazzer.instrument>lagrange.**,org.commonmark.**</jazzer.instrument>
+              </systemPropertyVariables>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
@@ -281,6 +400,9 @@
                 <param>lagrange.bench.*</param>
                 <!-- runs a browser: seconds a run, and the writer's unit tests cover the same code -->
                 <param>lagrange.*BrowserTest</param>
+                <!-- install Jazzer's agent into the minion; the unit tests of what they read
+                     (ExplanationTest, PageUrlsTest, ArgumentsTest, the files' tests) kill the mutants -->
+                <param>lagrange.fuzz.*</param>
               </excludedTestClasses>
               <mutators><mutator>DEFAULTS</mutator></mutators>
               <mutationThreshold>90</mutationThreshold>
