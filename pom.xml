@@ -14,6 +14,7 @@
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <processing.version>4.5.7</processing.version>
     <jmh.version>1.37</jmh.version>
+    <teavm.version>0.16.0</teavm.version>
     <!-- the classes the mutation profile mutates; narrow it while working on a few:
          mvn -q -Pmutation verify -Dpit.classes='lagrange.plot.*' -->
     <pit.classes>lagrange.*</pit.classes>
@@ -67,6 +68,33 @@
       <groupId>org.openjdk.jmh</groupId>
       <artifactId>jmh-generator-annprocess</artifactId>
       <version>${jmh.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <!-- the browser shell (lagrange.web) compiles against TeaVM's class library and its
+           browser APIs; provided: TeaVM itself is the runtime there, and the jar holds none of it -->
+      <groupId>org.teavm</groupId>
+      <artifactId>teavm-classlib</artifactId>
+      <version>${teavm.version}</version>
+      <scope>provided</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.teavm</groupId>
+      <artifactId>teavm-jso-apis</artifactId>
+      <version>${teavm.version}</version>
+      <scope>provided</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.teavm</groupId>
+      <artifactId>teavm-core</artifactId>
+      <version>${teavm.version}</version>
+      <scope>provided</scope>
+    </dependency>
+    <dependency>
+      <!-- the browser tests drive Debian's chromium through its chromedriver: no driver download -->
+      <groupId>org.seleniumhq.selenium</groupId>
+      <artifactId>selenium-java</artifactId>
+      <version>4.53.0</version>
       <scope>test</scope>
     </dependency>
   </dependencies>
@@ -195,6 +223,13 @@
         </executions>
       </plugin>
       <plugin>
+        <!-- the web profile's compiler; named here, before exec-maven-plugin, only so that in the
+             phase they share TeaVM compiles the code before WebFolder writes the page around it -->
+        <groupId>org.teavm</groupId>
+        <artifactId>teavm-maven-plugin</artifactId>
+        <version>${teavm.version}</version>
+      </plugin>
+      <plugin>
         <!-- 3.6.4 is the newest that runs on Maven 3.8.7 -->
         <groupId>org.codehaus.mojo</groupId>
         <artifactId>exec-maven-plugin</artifactId>
@@ -207,6 +242,64 @@
   </build>
 
   <profiles>
+    <profile>
+      <!-- mvn -q -Pweb package -DskipTests: the sketch for a browser in target/web/ (index.html,
+           the code TeaVM compiled from src/, the fonts, the data). On unless -DskipWeb, so that
+           the README's test command builds it after the unit tests and before the browser tests
+           (lagrange.web.*BrowserTest, run by Failsafe on what was built). -->
+      <id>web</id>
+      <activation>
+        <property><name>!skipWeb</name></property>
+      </activation>
+      <properties>
+        <!-- JAVASCRIPT or WEBASSEMBLY_GC: BENCHMARKS.md says which is shipped, and why -->
+        <web.target>JAVASCRIPT</web.target>
+      </properties>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.teavm</groupId>
+            <artifactId>teavm-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>web-code</id>
+                <phase>prepare-package</phase>
+                <goals><goal>compile</goal></goals>
+                <configuration>
+                  <mainClass>lagrange.web.Page</mainClass>
+                  <targetType>${web.target}</targetType>
+                  <targetDirectory>${project.build.directory}/web-code</targetDirectory>
+                  <targetFileName>lagrange.js</targetFileName>
+                  <minifying>true</minifying>
+                  <optimizationLevel>ADVANCED</optimizationLevel>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <!-- then target/web/: index.html with the data inside, the code and the faces beside it -->
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>web-folder</id>
+                <phase>prepare-package</phase>
+                <goals><goal>java</goal></goals>
+                <configuration>
+                  <mainClass>lagrange.page.WebFolder</mainClass>
+                  <arguments>
+                    <argument>${project.basedir}/web</argument>
+                    <argument>${project.build.directory}/web-code</argument>
+                    <argument>${project.basedir}/data</argument>
+                    <argument>${project.build.directory}/web</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
     <profile>
       <!-- mvn -q -Pbench verify: skips the tests and runs every JMH benchmark once in the verify
            phase; results in target/jmh-result.txt. JMH is a test-scope dependency: the sketch
