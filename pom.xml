@@ -146,6 +146,9 @@
           <systemPropertyVariables>
             <java.util.logging.config.file>${project.basedir}/test/logging.properties</java.util.logging.config.file>
           </systemPropertyVariables>
+          <!-- the web build's browser tests need target/web, made after the unit tests: the web
+               profile runs them with Failsafe -->
+          <excludes><exclude>lagrange/web/*BrowserTest.java</exclude></excludes>
         </configuration>
       </plugin>
       <plugin>
@@ -297,6 +300,24 @@
               </execution>
             </executions>
           </plugin>
+          <plugin>
+            <!-- the browser tests (lagrange.web.*BrowserTest) on what the package phase built -->
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-failsafe-plugin</artifactId>
+            <version>3.5.2</version>
+            <configuration>
+              <includes><include>lagrange/web/*BrowserTest.java</include></includes>
+              <systemPropertyVariables>
+                <java.util.logging.config.file>${project.basedir}/test/logging.properties</java.util.logging.config.file>
+              </systemPropertyVariables>
+            </configuration>
+            <executions>
+              <execution>
+                <id>browser-tests</id>
+                <goals><goal>integration-test</goal><goal>verify</goal></goals>
+              </execution>
+            </executions>
+          </plugin>
         </plugins>
       </build>
     </profile>
@@ -365,13 +386,18 @@
             </dependencies>
             <configuration>
               <targetClasses><param>${pit.classes}</param></targetClasses>
-              <excludedClasses><param>lagrange.sketch.*</param></excludedClasses>
+              <excludedClasses>
+                <param>lagrange.sketch.*</param>
+                <!-- the browser shell runs only in a browser, compiled by TeaVM: its browser tests check it -->
+                <param>lagrange.web.*</param>
+              </excludedClasses>
               <targetTests><param>lagrange.*</param></targetTests>
               <excludedTestClasses>
                 <param>lagrange.sketch.*</param>
                 <param>lagrange.bench.*</param>
                 <!-- runs a browser: seconds a run, and the writer's unit tests cover the same code -->
                 <param>lagrange.page.*BrowserTest</param>
+                <param>lagrange.web.*</param>
               </excludedTestClasses>
               <mutators><mutator>DEFAULTS</mutator></mutators>
               <mutationThreshold>90</mutationThreshold>

@@ -11,7 +11,7 @@ import org.teavm.jso.dom.html.HTMLDocument;
 /**
  * The page's entry point: once the faces and the author's picture are ready, it sizes the
  * canvas to the window at the screen's device pixels, follows its resizes, hands the pointer to
- * the scene in its units and draws a frame whenever something changed. Every drawing goes
+ * the scene in its units and draws a frame at every animation frame. Every drawing goes
  * through {@link BrowserCanvas}.
  */
 public final class Page {
@@ -24,7 +24,6 @@ public final class Page {
     private final ReferenceScene scene = new ReferenceScene();
     private Picture face;
     private BrowserCanvas canvas;
-    private boolean changed = true;
     private int frames;
     /** Where the 600 x 600 scene lies in the window: its scale and corner, in CSS pixels. */
     private double scale = 1;
@@ -77,7 +76,6 @@ public final class Page {
         scale = Math.min(width, height) / (double) ReferenceScene.SIZE;
         left = (width - scale * ReferenceScene.SIZE) / 2;
         top = (height - scale * ReferenceScene.SIZE) / 2;
-        changed = true;
     }
 
     private void listen() {
@@ -86,14 +84,12 @@ public final class Page {
                 pressedPointer = pointer.getPointerId();
                 Browser.capturePointer(element, pressedPointer);
                 scene.press(sceneX(pointer), sceneY(pointer));
-                changed = true;
             }
             pointer.preventDefault();
         });
         element.addEventListener("pointermove", (EventListener<Pointer>) pointer -> {
             if (pointer.getPointerId() == pressedPointer) {
                 scene.drag(sceneX(pointer), sceneY(pointer));
-                changed = true;
             }
         });
         EventListener<Pointer> release = pointer -> {
@@ -113,19 +109,16 @@ public final class Page {
         return (pointer.getClientY() - top) / scale;
     }
 
+    /** Draws every animation frame, as Processing's draw() runs every frame: a frame of this scene takes a millisecond or two. */
     private void frame(double time) {
-        if (changed) {
-            changed = false;
-            double before = Performance.now();
-            canvas.beginFrame();
-            canvas.background(255);
-            canvas.translate((float) left, (float) top);
-            canvas.scale((float) scale);
-            scene.draw(canvas, face);
-            Browser.noteDrawTime(Performance.now() - before);
-            Browser.note("frames", ++frames);
-            changed = !canvas.picturesShown(); // drawn again once the face is decoded
-        }
+        double before = Performance.now();
+        canvas.beginFrame();
+        canvas.background(255);
+        canvas.translate((float) left, (float) top);
+        canvas.scale((float) scale);
+        scene.draw(canvas, face);
+        Browser.noteDrawTime(Performance.now() - before);
+        Browser.note("frames", ++frames);
         Window.requestAnimationFrame(this::frame);
     }
 }

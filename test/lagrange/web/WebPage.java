@@ -1,0 +1,136 @@
+package lagrange.web;
+
+import static org.junit.jupiter.api.Assertions.fail;
+
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayInputStream;
+import java.io.File;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.Base64;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.function.BooleanSupplier;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Assumptions;
+import org.openqa.selenium.JavascriptExecutor;
+import org.openqa.selenium.chrome.ChromeDriver;
+import org.openqa.selenium.chrome.ChromeDriverService;
+import org.openqa.selenium.chrome.ChromeOptions;
+
+/**
+ * The web build (target/web/, made by {@code mvn -q -Pweb package -DskipTests}) opened from
+ * file:// in Debian's chromium, headless, driven through its own chromedriver: nothing is
+ * downloaded, neither a driver nor a browser. A test class starts one and shares it, since a
+ * start takes seconds. Without chromium or the build the test is skipped, except in CI
+ * (CI=true), where the browser tests must run.
+ */
+final class WebPage implements AutoCloseable {
+
+    static final Path BUILD = Path.of("target", "web");
+    private static final File CHROMIUM = new File("/usr/bin/chromium");
+    private static final File DRIVER = new File("/usr/bin/chromedriver");
+    private static final Duration PATIENCE = Duration.ofSeconds(20);
+
+    final ChromeDriver driver;
+    final Path downloads;
+
+    private WebPage(ChromeDriver driver, Path downloads) {
+        this.driver = driver;
+        this.downloads = downloads;
+    }
+
+    /** A browser of a window of width x height CSS pixels at {@code ratio} device pixels each, on a blank page. */
+    static WebPage start(int width, int height, double ratio) throws IOException {
+        require();
+        Path downloads = Files.createTempDirectory("lagrange-downloads-");
+        ChromeOptions options = new ChromeOptions();
+        options.setBinary(CHROMIUM);
+        options.addArguments("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu",
+                "--window-size=" + width + "," + height, "--force-device-scale-factor=" + ratio,
+                "--hide-scrollbars", "--disable-background-networking", "--disable-component-update",
+                "--no-first-run", "--disable-sync");
+        Map<String, Object> prefs = new HashMap<>();
+        prefs.put("download.default_directory", downloads.toAbsolutePath().toString());
+        prefs.put("download.prompt_for_download", false);
+        prefs.put("profile.default_content_setting_values.automatic_downloads", 1);
+        options.setExperimentalOption("prefs", prefs);
+        ChromeDriverService service = new ChromeDriverService.Builder().usingDriverExecutable(DRIVER).build();
+        return new WebPage(new ChromeDriver(service, options), downloads);
+    }
+
+    /** Skips the test where there is no browser or no build, except in CI, where it fails. */
+    static void require() {
+        String missing = !CHROMIUM.canExecute() ? "no chromium at " + CHROMIUM
+                : !DRIVER.canExecute() ? "no chromedriver at " + DRIVER + " (Debian's chromium-driver)"
+                : !Files.isRegularFile(BUILD.resolve("index.html")) ? "no web build: mvn -q -Pweb package -DskipTests" : null;
+        if (missing != null && "true".equals(System.getenv("CI"))) {
+            fail("CI must run the browser tests: " + missing + " (see .ci/run)");
+        }
+        Assumptions.assumeTrue(missing == null, missing + ": the browser test is skipped");
+    }
+
+    /** Opens the build's page from file://, with {@code suffix} after index.html (a query or a #link), and waits for its first frame. */
+    void open(String suffix) {
+        driver.get(BUILD.toAbsolutePath().resolve("index.html").toUri() + suffix);
+        waitUntil("the page's first frame", () -> frames() >= 1);
+    }
+
+    /** The frames the page has drawn so far (its note for tests, window.lagrange.frames). */
+    long frames() {
+        Object frames = script("return window.lagrange && window.lagrange.frames || 0;");
+        return ((Number) frames).longValue();
+    }
+
+    Object script(String javascript, Object... arguments) {
+        return ((JavascriptExecutor) driver).executeScript(javascript, arguments);
+    }
+
+    /** Waits for {@code condition}, failing with {@code what} once the patience is over. */
+    void waitUntil(String what, BooleanSupplier condition) {
+        long end = System.nanoTime() + PATIENCE.toNanos();
+        while (!condition.getAsBoolean()) {
+            if (System.nanoTime() > end) {
+                fail("waited " + PATIENCE.toSeconds() + " s for " + what);
+            }
+            try {
+                Thread.sleep(20);
+            } catch (InterruptedException interrupted) {
+                Thread.currentThread().interrupt();
+                fail("interrupted while waiting for " + what);
+            }
+        }
+    }
+
+    /** Waits until the page has drawn a frame after this call: what an input changed is then on the canvas. */
+    void waitForNextFrame() {
+        long seen = frames();
+        waitUntil("a frame after the input", () -> frames() > seen);
+    }
+
+    /** The canvas's pixels, in device pixels, as the page drew them. */
+    BufferedImage canvasPixels() throws IOException {
+        String url = (String) script("return document.getElementById('stage').toDataURL('image/png');");
+        byte[] png = Base64.getDecoder().decode(url.substring(url.indexOf(',') + 1));
+        return ImageIO.read(new ByteArrayInputStream(png));
+    }
+
+    /** The numbers a script returns as a list, as doubles. */
+    @SuppressWarnings("unchecked")
+    List<Double> numbers(String javascript, Object... arguments) {
+        return ((List<Object>) script(javascript, arguments)).stream().map(n -> ((Number) n).doubleValue()).toList();
+    }
+
+    @Override
+    public void close() throws IOException {
+        driver.quit();
+        try (var files = Files.walk(downloads)) {
+            for (Path p : files.sorted(java.util.Comparator.reverseOrder()).toList()) {
+                Files.deleteIfExists(p);
+            }
+        }
+    }
+}
