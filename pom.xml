@@ -257,6 +257,8 @@
       <properties>
         <!-- JAVASCRIPT or WEBASSEMBLY_GC: BENCHMARKS.md says which is shipped, and why -->
         <web.target>JAVASCRIPT</web.target>
+        <!-- lagrange.js, or lagrange.wasm with -Dweb.target=WEBASSEMBLY_GC -->
+        <web.code>lagrange.js</web.code>
       </properties>
       <build>
         <plugins>
@@ -265,6 +267,16 @@
             <artifactId>teavm-maven-plugin</artifactId>
             <executions>
               <execution>
+                <!-- what lagrange.wasm needs beside it, and nothing else in a JavaScript build -->
+                <id>web-wasm-runtime</id>
+                <phase>prepare-package</phase>
+                <goals><goal>copy-webassembly-gc-runtime</goal></goals>
+                <configuration>
+                  <targetDirectory>${project.build.directory}/web-code</targetDirectory>
+                  <runtimeFileName>lagrange.wasm-runtime.js</runtimeFileName>
+                </configuration>
+              </execution>
+              <execution>
                 <id>web-code</id>
                 <phase>prepare-package</phase>
                 <goals><goal>compile</goal></goals>
@@ -272,7 +284,7 @@
                   <mainClass>lagrange.web.Page</mainClass>
                   <targetType>${web.target}</targetType>
                   <targetDirectory>${project.build.directory}/web-code</targetDirectory>
-                  <targetFileName>lagrange.js</targetFileName>
+                  <targetFileName>${web.code}</targetFileName>
                   <minifying>true</minifying>
                   <optimizationLevel>ADVANCED</optimizationLevel>
                 </configuration>
@@ -292,7 +304,7 @@
                   <mainClass>lagrange.page.WebFolder</mainClass>
                   <arguments>
                     <argument>${project.basedir}/web</argument>
-                    <argument>${project.build.directory}/web-code</argument>
+                    <argument>${project.build.directory}/web-code/${web.code}</argument>
                     <argument>${project.basedir}/data</argument>
                     <argument>${project.build.directory}/web</argument>
                   </arguments>

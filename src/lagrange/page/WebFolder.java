@@ -35,18 +35,22 @@ public final class WebFolder {
     private WebFolder() {
     }
 
-    /** {@code web/ target/web-code/ data/ target/web/}: the template's folder, the compiled code, the data, where to write. */
+    /**
+     * {@code web/ target/web-code/lagrange.js data/ target/web/}: the template's folder, the
+     * compiled code (lagrange.js, or lagrange.wasm with its runtime beside it), the data, where to write.
+     */
     public static void main(String[] args) throws IOException {
         if (args.length != 4) {
-            throw new IllegalArgumentException("WebFolder takes TEMPLATE_FOLDER CODE_FOLDER DATA_FOLDER OUT_FOLDER");
+            throw new IllegalArgumentException("WebFolder takes TEMPLATE_FOLDER CODE_FILE DATA_FOLDER OUT_FOLDER");
         }
         write(Path.of(args[0]), Path.of(args[1]), Path.of(args[2]), Path.of(args[3]));
     }
 
     /**
      * Writes {@code out}: index.html made from {@code template}/index.html with {@code data}'s
-     * files bundled and {@code code}'s code loaded, the faces of {@code template}/fonts and the
-     * code beside it. Files of {@code out} of other names are left alone.
+     * files bundled and the code loaded, the faces of {@code template}/fonts and the code beside
+     * it. {@code code} is lagrange.js, or lagrange.wasm (its runtime beside it), whose bytes go
+     * into the page. Files of {@code out} of other names are left alone.
      */
     public static void write(Path template, Path code, Path data, Path out) throws IOException {
         Files.createDirectories(out.resolve(FONTS));
@@ -55,17 +59,17 @@ public final class WebFolder {
                 Files.copy(face, out.resolve(FONTS).resolve(face.getFileName()), StandardCopyOption.REPLACE_EXISTING);
             }
         }
-        boolean wasm = Files.isRegularFile(code.resolve(WASM));
+        boolean wasm = code.getFileName().toString().equals(WASM);
         if (wasm) {
-            Files.copy(code.resolve(WASM_RUNTIME), out.resolve(WASM_RUNTIME), StandardCopyOption.REPLACE_EXISTING);
+            Files.copy(code.resolveSibling(WASM_RUNTIME), out.resolve(WASM_RUNTIME), StandardCopyOption.REPLACE_EXISTING);
             Files.deleteIfExists(out.resolve(JAVASCRIPT));
         } else {
-            Files.copy(code.resolve(JAVASCRIPT), out.resolve(JAVASCRIPT), StandardCopyOption.REPLACE_EXISTING);
+            Files.copy(code, out.resolve(JAVASCRIPT), StandardCopyOption.REPLACE_EXISTING);
             Files.deleteIfExists(out.resolve(WASM_RUNTIME));
         }
         String page = Files.readString(template.resolve("index.html"), StandardCharsets.UTF_8);
         page = replaceMark(page, BUNDLED_MARK, bundled(data));
-        page = replaceMark(page, CODE_MARK, wasm ? wasmLoader(Files.readAllBytes(code.resolve(WASM))) : JAVASCRIPT_LOADER);
+        page = replaceMark(page, CODE_MARK, wasm ? wasmLoader(Files.readAllBytes(code)) : JAVASCRIPT_LOADER);
         Files.writeString(out.resolve("index.html"), page, StandardCharsets.UTF_8);
     }
 

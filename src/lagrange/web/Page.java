@@ -1,5 +1,9 @@
 package lagrange.web;
 
+import java.io.File;
+import java.io.FileInputStream;
+import java.io.IOException;
+import java.io.InputStream;
 import lagrange.draw.Face;
 import lagrange.draw.Picture;
 import org.teavm.jso.browser.Performance;
@@ -51,16 +55,28 @@ public final class Page {
         }));
     }
 
-    /** Decodes the bundled author's picture, if there is one, then goes on. */
+    /** Unpacks the bundled files, decodes the author's picture among them, if there is one, then goes on. */
     private void withFace(Browser.Callback then) {
-        byte[] bytes = Bundle.bytes("data/pic.jpg");
+        byte[] bytes = null;
+        try {
+            Browser.note("unpacked", Bundle.unpack(new File("").getAbsoluteFile()));
+            File picture = new File("data/pic.jpg");
+            if (picture.isFile()) {
+                try (InputStream in = new FileInputStream(picture)) {
+                    bytes = in.readAllBytes();
+                }
+            }
+        } catch (IOException unreadable) {
+            Browser.noteText("problem", unreadable.toString());
+        }
         if (bytes == null) {
             then.run();
             return;
         }
         Picture undecoded = new Picture(bytes, "image/jpeg", 1, 1);
+        byte[] file = bytes;
         Browser.decodeSize(undecoded.dataUrl(), (width, height) -> {
-            face = width > 0 ? new Picture(bytes, "image/jpeg", width, height) : null;
+            face = width > 0 ? new Picture(file, "image/jpeg", width, height) : null;
             then.run();
         });
     }
@@ -118,6 +134,9 @@ public final class Page {
         canvas.scale((float) scale);
         scene.draw(canvas, face);
         Browser.noteDrawTime(Performance.now() - before);
+        if (frames == 0) { // from the start of the page's navigation, as performance.now() counts
+            Browser.note("firstFrameMs", Performance.now());
+        }
         Browser.note("frames", ++frames);
         Window.requestAnimationFrame(this::frame);
     }

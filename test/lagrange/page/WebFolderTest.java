@@ -50,7 +50,7 @@ class WebFolderTest {
 
     @Test
     void theShippedTemplateGetsEveryFileTheSketchReadsByteForByteInOrder() throws IOException {
-        WebFolder.write(Path.of("web"), code, data, out);
+        WebFolder.write(Path.of("web"), code.resolve(WebFolder.JAVASCRIPT), data, out);
         String page = Files.readString(out.resolve("index.html"), StandardCharsets.UTF_8);
         List<String> paths = new ArrayList<>();
         Matcher bundled = BUNDLED.matcher(page);
@@ -73,7 +73,7 @@ class WebFolderTest {
 
     @Test
     void thePageLoadsNothingButFilesBesideIt() throws IOException {
-        WebFolder.write(Path.of("web"), code, data, out);
+        WebFolder.write(Path.of("web"), code.resolve(WebFolder.JAVASCRIPT), data, out);
         String page = Files.readString(out.resolve("index.html"), StandardCharsets.UTF_8);
         Matcher links = Pattern.compile("(?:src|href)\\s*=\\s*\"([^\"]*)\"|url\\('([^']*)'\\)").matcher(page);
         int seen = 0;
@@ -92,7 +92,7 @@ class WebFolderTest {
         Files.writeString(code.resolve(WebFolder.WASM_RUNTIME), "var TeaVM = {};");
         Files.createDirectories(out);
         Files.writeString(out.resolve(WebFolder.JAVASCRIPT), "an older build's");
-        WebFolder.write(Path.of("web"), code, data, out);
+        WebFolder.write(Path.of("web"), code.resolve(WebFolder.WASM), data, out);
         String page = Files.readString(out.resolve("index.html"), StandardCharsets.UTF_8);
         assertTrue(page.contains("<script type=\"text/plain\" id=\"wasm\">AGFzbQEAAAA=</script>"), "the module's bytes");
         assertTrue(page.contains("<script src=\"" + WebFolder.WASM_RUNTIME + "\"></script>"));
@@ -106,7 +106,7 @@ class WebFolderTest {
         Path template = Files.createDirectories(folder.resolve("template/fonts"));
         Files.writeString(template.resolveSibling("index.html"), "<html>" + WebFolder.BUNDLED_MARK + "</html>");
         UncheckedIOException refused = assertThrows(UncheckedIOException.class,
-                () -> WebFolder.write(template.getParent(), code, data, out));
+                () -> WebFolder.write(template.getParent(), code.resolve(WebFolder.JAVASCRIPT), data, out));
         assertEquals("the template has no " + WebFolder.CODE_MARK, refused.getCause().getMessage());
     }
 

@@ -45,6 +45,11 @@ final class WebPage implements AutoCloseable {
 
     /** A browser of a window of width x height CSS pixels at {@code ratio} device pixels each, on a blank page. */
     static WebPage start(int width, int height, double ratio) throws IOException {
+        return start(width, height, ratio, List.of());
+    }
+
+    /** The same, with more of chromium's flags (a benchmark's that uncap the frame rate). */
+    static WebPage start(int width, int height, double ratio, List<String> flags) throws IOException {
         require();
         Path downloads = Files.createTempDirectory("lagrange-downloads-");
         ChromeOptions options = new ChromeOptions();
@@ -53,6 +58,7 @@ final class WebPage implements AutoCloseable {
                 "--window-size=" + width + "," + height, "--force-device-scale-factor=" + ratio,
                 "--hide-scrollbars", "--disable-background-networking", "--disable-component-update",
                 "--no-first-run", "--disable-sync");
+        options.addArguments(flags);
         Map<String, Object> prefs = new HashMap<>();
         prefs.put("download.default_directory", downloads.toAbsolutePath().toString());
         prefs.put("download.prompt_for_download", false);
@@ -75,8 +81,24 @@ final class WebPage implements AutoCloseable {
 
     /** Opens the build's page from file://, with {@code suffix} after index.html (a query or a #link), and waits for its first frame. */
     void open(String suffix) {
-        driver.get(BUILD.toAbsolutePath().resolve("index.html").toUri() + suffix);
+        open(BUILD, suffix);
+    }
+
+    /** Opens the index.html of {@code folder}, a web build, as {@link #open(String)} does. */
+    void open(Path folder, String suffix) {
+        driver.get(folder.toAbsolutePath().resolve("index.html").toUri() + suffix);
         waitUntil("the page's first frame", () -> frames() >= 1);
+    }
+
+    /** Resizes the window so that the page's viewport is width x height CSS pixels (the window's frame takes some). */
+    void fitViewport(int width, int height) {
+        List<Double> inner = numbers("return [document.documentElement.clientWidth, document.documentElement.clientHeight];");
+        org.openqa.selenium.Dimension window = driver.manage().window().getSize();
+        driver.manage().window().setSize(new org.openqa.selenium.Dimension(
+                window.width + width - inner.get(0).intValue(), window.height + height - inner.get(1).intValue()));
+        waitUntil("a viewport of " + width + " x " + height, () -> numbers(
+                "return [document.documentElement.clientWidth, document.documentElement.clientHeight];")
+                .equals(List.of((double) width, (double) height)));
     }
 
     /** The frames the page has drawn so far (its note for tests, window.lagrange.frames). */
