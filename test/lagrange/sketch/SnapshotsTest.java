@@ -1,5 +1,6 @@
 package lagrange.sketch;
 
+import lagrange.view.Offscreen;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -10,7 +11,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
 import lagrange.plot.FunctionPlot;
-import lagrange.sketch.plot.FunctionPlotView;
+import lagrange.view.plot.FunctionPlotView;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import processing.core.PGraphics;
@@ -25,7 +26,7 @@ class SnapshotsTest {
 
     private final PGraphics frame = Offscreen.render(
             new FunctionPlotView(new FunctionPlot(Sketch.SIZE, Sketch.SIZE), Offscreen.FONTS));
-    private final JSONObject data = new JSONObject().setString("mode", "test").setInt("n", 5);
+    private final lagrange.files.JsonObject data = new lagrange.files.JsonObject().put("mode", "test").put("n", 5);
 
     @Test
     void snapsArePictureAndDataNumberedOnePastTheHighest() throws Exception {
