@@ -115,6 +115,11 @@
         <directory>src</directory>
         <targetPath>source</targetPath>
       </resource>
+      <!-- what TeaVM reads from the classpath while it compiles the web build: its plugin
+           lagrange.web.BrowserClassLibrary (on the JVM nothing reads it) -->
+      <resource>
+        <directory>web/classpath</directory>
+      </resource>
     </resources>
     <testResources>
       <testResource>

@@ -38,6 +38,14 @@ final class Browser {
     @JSBody(script = "return document.documentElement.clientHeight;")
     static native double viewportHeight();
 
+    /** Gives the keyboard to {@code element} (the canvas, after a press on it). */
+    @JSBody(params = "element", script = "element.focus({preventScroll: true});")
+    static native void focus(HTMLElement element);
+
+    /** Shows {@code hash} ("#...") in the address bar without going there (no hashchange, no new history entry). */
+    @JSBody(params = "hash", script = "history.replaceState(null, '', hash);")
+    static native void replaceHash(String hash);
+
     /** Keeps the pointer's events on {@code element} until it is released, wherever it goes. */
     @JSBody(params = {"element", "pointerId"}, script = "try { element.setPointerCapture(pointerId); } catch (e) {}")
     static native void capturePointer(HTMLElement element, int pointerId);
