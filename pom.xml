@@ -403,17 +403,19 @@
             </dependencies>
             <configuration>
               <targetClasses><param>${pit.classes}</param></targetClasses>
+              <!-- the shell and the views (drawn and checked by the pixel tests, as before they left the shell);
+                   the browser shell runs only in a browser, compiled by TeaVM: its browser tests check it -->
               <excludedClasses>
-                <param>lagrange.sketch.*</param>
-                <!-- the browser shell runs only in a browser, compiled by TeaVM: its browser tests check it -->
+                <param>lagrange.sketch.*</param><param>lagrange.view.*</param><param>lagrange.draw.*</param>
                 <param>lagrange.web.*</param>
               </excludedClasses>
               <targetTests><param>lagrange.*</param></targetTests>
               <excludedTestClasses>
                 <param>lagrange.sketch.*</param>
+                <param>lagrange.view.*</param>
                 <param>lagrange.bench.*</param>
                 <!-- runs a browser: seconds a run, and the writer's unit tests cover the same code -->
-                <param>lagrange.page.*BrowserTest</param>
+                <param>lagrange.*BrowserTest</param>
                 <param>lagrange.web.*</param>
               </excludedTestClasses>
               <mutators><mutator>DEFAULTS</mutator></mutators>
