@@ -98,7 +98,7 @@ public final class StateLink {
     }
 
     /** The JSON without the white space between its tokens; strings as they are. O(length). */
-    static String compact(String json) {
+    public static String compact(String json) {
         StringBuilder out = new StringBuilder(json.length());
         boolean inString = false;
         for (int i = 0; i < json.length(); i++) {

@@ -86,6 +86,23 @@ final class Browser {
     @JSBody(params = {"name", "value"}, script = "(window.lagrange = window.lagrange || {})[name] = value;")
     static native void note(String name, double value);
 
+    /** The stage's corner and scale in the canvas's CSS pixels, {@code window.lagrange.stage}, as the last frame laid it out. */
+    @JSBody(params = {"x", "y", "scale"}, script = "(window.lagrange = window.lagrange || {}).stage = [x, y, scale];")
+    static native void noteStage(double x, double y, double scale);
+
+    /** Tells the browser's console, and the note's {@code problem}, what failed: the page goes on. */
+    static void problem(Throwable failed) {
+        StringBuilder text = new StringBuilder(failed.toString());
+        for (StackTraceElement at : failed.getStackTrace()) {
+            text.append("\n  at ").append(at);
+        }
+        noteText("problem", text.toString());
+        consoleError(text.toString());
+    }
+
+    @JSBody(params = "text", script = "console.error(text);")
+    private static native void consoleError(String text);
+
     /** The same note for a text. */
     @JSBody(params = {"name", "value"}, script = "(window.lagrange = window.lagrange || {})[name] = value;")
     static native void noteText(String name, String value);

@@ -7,6 +7,7 @@ import java.io.OutputStream;
 import java.util.Base64;
 import lagrange.files.ReadProblem;
 import lagrange.files.StateLink;
+import lagrange.window.Layout;
 import org.teavm.jso.browser.Performance;
 import org.teavm.jso.browser.Window;
 import org.teavm.jso.dom.events.EventListener;
@@ -99,11 +100,15 @@ final class SketchPage {
     }
 
     private void key(Key typed) {
-        switch (sketch.key(typed, millis())) {
-            case PICK_FILE -> PageFiles.pick();
-            case COPY_LINK -> copyLink();
-            default -> {
+        try {
+            switch (sketch.key(typed, millis())) {
+                case PICK_FILE -> PageFiles.pick();
+                case COPY_LINK -> copyLink();
+                default -> {
+                }
             }
+        } catch (RuntimeException failed) {
+            Browser.problem(failed);
         }
     }
 
@@ -148,7 +153,17 @@ final class SketchPage {
         }
     }
 
+    /** Draws a frame, and asks for the next even when this one failed: one bad frame must not stop the page. */
     private void frame(double time) {
+        try {
+            draw();
+        } catch (RuntimeException failed) {
+            Browser.problem(failed);
+        }
+        Window.requestAnimationFrame(this::frame);
+    }
+
+    private void draw() {
         if (surface.stale(ButtonRow.height())) {
             surface.fit(ButtonRow.height());
         }
@@ -158,6 +173,8 @@ final class SketchPage {
         canvas.beginFrame();
         WebSnapshots.Snap snap = sketch.draw(canvas, now, surface.ratio());
         Page.drawn(++frames, Performance.now() - before);
+        Layout layout = sketch.layout(); // for tests: where a stage unit is in the canvas's pixels
+        Browser.noteStage(layout.stageX(), layout.stageY(), layout.scale());
         if (snap != null) { // this frame, drawn without the notice, is the picture
             PageFiles.downloadPicture(surface.element, snap.pictureName());
             PageFiles.download(snap.jsonName(), "application/json", snap.json());
@@ -170,6 +187,5 @@ final class SketchPage {
             nextLabel = now + LABEL_EVERY_MILLIS;
         }
         buttons.update(sketch.modeIndex(), sketch.inLesson());
-        Window.requestAnimationFrame(this::frame);
     }
 }

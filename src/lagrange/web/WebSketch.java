@@ -135,6 +135,11 @@ public final class WebSketch {
         return snapshot;
     }
 
+    /** Where the stage lies in the canvas now (its corner and scale, in the canvas's pixels). */
+    public Layout layout() {
+        return layout;
+    }
+
     /** Which mode is shown, 0 to 3, and whether a lesson is on: the buttons a finger gets depend on both. */
     public int modeIndex() {
         return current;

@@ -101,6 +101,28 @@ final class WebPage implements AutoCloseable {
                 .equals(List.of((double) width, (double) height)));
     }
 
+    /** The live region's status line, as a screen reader hears it. */
+    String status() {
+        return (String) script("return document.getElementById('status').textContent;");
+    }
+
+    /** The live region's messages. */
+    String message() {
+        return (String) script("return document.getElementById('message').textContent;");
+    }
+
+    /** Types {@code keys} as a keyboard does (Selenium's Keys for TAB, ENTER, the arrows), then waits for a frame. */
+    void type(CharSequence... keys) {
+        new org.openqa.selenium.interactions.Actions(driver).sendKeys(keys).perform();
+        waitForNextFrame();
+    }
+
+    /** Where stage unit (x, y) lies in the viewport's CSS pixels, as the page laid the stage out last. */
+    int[] viewport(double x, double y) {
+        List<Double> stage = numbers("return window.lagrange.stage;");
+        return new int[] {(int) Math.round(stage.get(0) + stage.get(2) * x), (int) Math.round(stage.get(1) + stage.get(2) * y)};
+    }
+
     /** The frames the page has drawn so far (its note for tests, window.lagrange.frames). */
     long frames() {
         Object frames = script("return window.lagrange && window.lagrange.frames || 0;");
@@ -116,7 +138,8 @@ final class WebPage implements AutoCloseable {
         long end = System.nanoTime() + PATIENCE.toNanos();
         while (!condition.getAsBoolean()) {
             if (System.nanoTime() > end) {
-                fail("waited " + PATIENCE.toSeconds() + " s for " + what);
+                fail("waited " + PATIENCE.toSeconds() + " s for " + what + "; the page's problem: "
+                        + script("return window.lagrange && window.lagrange.problem || 'none';"));
             }
             try {
                 Thread.sleep(20);
