@@ -23,6 +23,7 @@ class SameNumbersBrowserTest {
 
     @BeforeAll
     static void start() throws IOException {
+        UnportableFormats.assumeNone();
         page = WebPage.start(1280, 800, 1);
         page.open("");
         page.fitViewport(1280, 720);

@@ -123,6 +123,11 @@ final class WebPage implements AutoCloseable {
         return new int[] {(int) Math.round(stage.get(0) + stage.get(2) * x), (int) Math.round(stage.get(1) + stage.get(2) * y)};
     }
 
+    /** The height of the row of buttons for a finger, 0 while it is hidden. */
+    double buttonRowHeight() {
+        return numbers("return [document.getElementById('keys').getBoundingClientRect().height];").get(0);
+    }
+
     /** The frames the page has drawn so far (its note for tests, window.lagrange.frames). */
     long frames() {
         Object frames = script("return window.lagrange && window.lagrange.frames || 0;");
