@@ -18,8 +18,9 @@ import org.teavm.vm.spi.TeaVMPlugin;
  * meaning in a page, so that the same code runs in both (TeaVM loads this plugin while it
  * compiles, from META-INF/services; on the JVM nothing loads it):
  * <ul>
- * <li>{@code File.toPath()}: the path of the file's name, in the page's in-memory file system,
- *     which TeaVM's {@code java.nio.file} reads as {@code java.io} does (FileText reads by it);
+ * <li>{@code File.toPath()}: the path of the file in the page's in-memory file system, made
+ *     absolute (TeaVM's {@code Path.normalize} fails on a relative one), which TeaVM's
+ *     {@code java.nio.file} reads as {@code java.io} does (FileText reads by it);
  * <li>{@code Class.getResource(name)}: null, as for a resource that is not there. A page has no
  *     resources by URL: its data/ is the page's own (bundled, then unpacked), so DataFiles finds no
  *     built-in copy to fall back on, as the desktop run from unbuilt sources finds none.
@@ -44,7 +45,7 @@ public final class BrowserClassLibrary implements TeaVMPlugin {
                 MethodHolder toPath = added(cls, TO_PATH);
                 ProgramEmitter pe = ProgramEmitter.create(toPath, context.getHierarchy());
                 pe.invoke(Path.class, "of", Path.class,
-                        pe.var(0, File.class).invokeVirtual("getPath", String.class), pe.constructArray(String.class, 0))
+                        pe.var(0, File.class).invokeVirtual("getAbsolutePath", String.class), pe.constructArray(String.class, 0))
                         .returnValue();
             } else if (cls.getName().equals(Class.class.getName()) && cls.getMethod(GET_RESOURCE) == null) {
                 MethodHolder getResource = added(cls, GET_RESOURCE);

@@ -124,6 +124,14 @@ final class SketchPage {
 
     /** A file the user picked or dropped: written into the page's files under its own name, then opened as a file is. */
     private void given(String name, String base64) {
+        try {
+            open(name, base64);
+        } catch (RuntimeException failed) {
+            Browser.problem(failed);
+        }
+    }
+
+    private void open(String name, String base64) {
         String safe = name.replace('/', '_').replace('\\', '_');
         File file = new File(Page.WORKING, safe.isEmpty() ? "file.json" : safe);
         try (OutputStream out = new FileOutputStream(file)) {
@@ -140,6 +148,14 @@ final class SketchPage {
         if (hash.isEmpty()) {
             return;
         }
+        try {
+            openState(hash);
+        } catch (RuntimeException failed) {
+            Browser.problem(failed);
+        }
+    }
+
+    private void openState(String hash) {
         try {
             String json = StateLink.decode(hash);
             try (OutputStream out = new FileOutputStream(new File(Page.WORKING, LINK_NAME))) {
