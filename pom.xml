@@ -312,6 +312,8 @@
                     <argument>${project.build.directory}/web-code/${web.code}</argument>
                     <argument>${project.basedir}/data</argument>
                     <argument>${project.build.directory}/web</argument>
+                    <!-- and inside the jar, which the project page (w, or the page argument) copies beside itself -->
+                    <argument>${project.build.outputDirectory}/applet</argument>
                   </arguments>
                 </configuration>
               </execution>

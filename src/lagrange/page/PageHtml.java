@@ -1,6 +1,7 @@
 package lagrange.page;
 
 import java.util.List;
+import java.util.Map;
 import java.util.regex.Pattern;
 
 /**
@@ -27,9 +28,11 @@ final class PageHtml {
      * @param sourceFiles how many files source.zip holds, 0 when there is none
      * @param jar whether lagrange-neville.jar lies beside the page
      * @param explanation the typed explanation's Markdown, null when there is none
+     * @param applet whether the sketch for a browser was copied beside the page ({@link AppletCopy})
+     * @param live each snapshot's address in that copy, by name: its state opened there
      */
     record Content(PageAuthor author, ImageSize face, String faceProblem, List<SnapshotList.Entry> snapshots,
-            int sourceFiles, boolean jar, String explanation) {
+            int sourceFiles, boolean jar, String explanation, boolean applet, Map<String, String> live) {
     }
 
     private PageHtml() {
@@ -40,7 +43,7 @@ final class PageHtml {
         head(out, page.author());
         header(out, page);
         out.append("<main>\n");
-        pictures(out, page.snapshots());
+        pictures(out, page.snapshots(), page.live());
         program(out, page.sourceFiles(), page.jar());
         out.append("<section id=\"explanation\">\n<h2>How Neville's algorithm works</h2>\n")
                 .append(page.explanation() != null ? Explanation.html(page.explanation())
@@ -80,6 +83,9 @@ final class PageHtml {
         }
         problem(out, author.problem());
         problem(out, page.faceProblem());
+        if (page.applet()) { // the lecture's "URL of your applet": this folder's copy, on any web server
+            out.append("<p class=\"live\"><a href=\"").append(AppletCopy.PAGE).append("\">Run it in your browser</a></p>\n");
+        }
         out.append("</header>\n");
     }
 
@@ -89,7 +95,7 @@ final class PageHtml {
         }
     }
 
-    private static void pictures(StringBuilder out, List<SnapshotList.Entry> snapshots) {
+    private static void pictures(StringBuilder out, List<SnapshotList.Entry> snapshots, Map<String, String> live) {
         out.append("<section id=\"pictures\">\n<h2>Pictures made by the program</h2>\n");
         if (snapshots.isEmpty()) {
             out.append("<p class=\"problem\">No snapshots yet: press p in the sketch's window,")
@@ -102,13 +108,13 @@ final class PageHtml {
                     .append(".json</code> in this folder.</p>\n");
         }
         for (SnapshotList.Entry snapshot : snapshots) {
-            figure(out, snapshot);
+            figure(out, snapshot, live.getOrDefault(snapshot.name(), ""));
         }
         out.append("</section>\n");
     }
 
     /** One snapshot: its picture, with the caption's first line as its alt text, and the whole caption. */
-    private static void figure(StringBuilder out, SnapshotList.Entry snapshot) {
+    private static void figure(StringBuilder out, SnapshotList.Entry snapshot, String live) {
         String caption = Html.escape(snapshot.caption().get(0));
         out.append("<figure id=\"").append(snapshot.name()).append("\">\n")
                 .append("<img").append(snapshot.svg().isEmpty() ? "" : " class=\"screen\"").append(" src=\"")
@@ -132,6 +138,9 @@ final class PageHtml {
         if (!snapshot.svg().isEmpty()) {
             out.append("<br>\n<a href=\"").append(snapshot.svg()).append("\">").append(snapshot.svg())
                     .append("</a>: vector picture, for printing");
+        }
+        if (!live.isEmpty()) {
+            out.append("<br>\n<a class=\"live\" href=\"").append(Html.escape(live)).append("\">open it live</a>");
         }
         out.append("</figcaption>\n</figure>\n");
     }

@@ -11,7 +11,9 @@ import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
 import java.util.Arrays;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import lagrange.files.DataFiles;
 
 /**
@@ -53,7 +55,7 @@ public final class ProjectPage {
      */
     public static Result write(File working) {
         return write(DataFiles.folder(working), new File(working, "pictures"),
-                ProjectPage.class.getResource(SourceArchive.MARKER), working);
+                ProjectPage.class.getResource(SourceArchive.MARKER), working, ProjectPage.class.getResource("/" + AppletCopy.PAGE));
     }
 
     /**
@@ -68,6 +70,11 @@ public final class ProjectPage {
 
     /** Writes the page into {@code pictures}; {@code sourceMarker} finds the program's own sources. */
     static Result write(File data, File pictures, URL sourceMarker, File working) {
+        return write(data, pictures, sourceMarker, working, null);
+    }
+
+    /** The same, and {@code appletMarker} (index.html of the jar's applet/, or null) finds its web build when {@code working} has none. */
+    static Result write(File data, File pictures, URL sourceMarker, File working, URL appletMarker) {
         if (!pictures.isDirectory() && !pictures.mkdirs()) {
             return refused(pictures + " cannot be made");
         }
@@ -85,9 +92,16 @@ public final class ProjectPage {
             }
             File explanation = new File(data, EXPLANATION);
             List<SnapshotList.Entry> snapshots = SnapshotList.of(pictures);
+            boolean applet = AppletCopy.write(working, data, pictures, appletMarker);
+            Map<String, String> live = new HashMap<>();
+            for (SnapshotList.Entry snapshot : applet ? snapshots : List.<SnapshotList.Entry>of()) {
+                if (!snapshot.json().isEmpty()) {
+                    live.put(snapshot.name(), AppletCopy.live(new File(pictures, snapshot.json())));
+                }
+            }
             String html = PageHtml.html(new PageHtml.Content(PageAuthor.read(data), face, faceProblem(face, picture),
                     snapshots, sourceFiles, new File(pictures, JAR).isFile(),
-                    explanation.isFile() ? lenient(explanation) : null));
+                    explanation.isFile() ? lenient(explanation) : null, applet, live));
             replace(pictures, PAGE, out -> {
                 out.write(html.getBytes(StandardCharsets.UTF_8));
                 return 1;

@@ -40,10 +40,12 @@ public final class WebFolder {
      * compiled code (lagrange.js, or lagrange.wasm with its runtime beside it), the data, where to write.
      */
     public static void main(String[] args) throws IOException {
-        if (args.length != 4) {
-            throw new IllegalArgumentException("WebFolder takes TEMPLATE_FOLDER CODE_FILE DATA_FOLDER OUT_FOLDER");
+        if (args.length < 4) {
+            throw new IllegalArgumentException("WebFolder takes TEMPLATE_FOLDER CODE_FILE DATA_FOLDER OUT_FOLDER...");
         }
-        write(Path.of(args[0]), Path.of(args[1]), Path.of(args[2]), Path.of(args[3]));
+        for (int out = 3; out < args.length; out++) {
+            write(Path.of(args[0]), Path.of(args[1]), Path.of(args[2]), Path.of(args[out]));
+        }
     }
 
     /**
@@ -103,6 +105,19 @@ public final class WebFolder {
     static String element(String path, byte[] bytes) {
         return "<script type=\"text/plain\" class=\"bundled\" data-path=\"" + Html.escape(path) + "\">"
                 + Base64.getEncoder().encodeToString(bytes) + "</script>";
+    }
+
+    /** The page with the bundled file at {@code path} holding {@code bytes} (added before the others when it had none). */
+    static String withFile(String page, String path, byte[] bytes) {
+        String start = "<script type=\"text/plain\" class=\"bundled\" data-path=\"" + Html.escape(path) + "\">";
+        int at = page.indexOf(start);
+        if (at < 0) {
+            int first = page.indexOf("<script type=\"text/plain\" class=\"bundled\"");
+            int where = first < 0 ? page.indexOf("</body>") : first;
+            return page.substring(0, where) + element(path, bytes) + "\n" + page.substring(where);
+        }
+        int end = page.indexOf("</script>", at) + "</script>".length();
+        return page.substring(0, at) + element(path, bytes) + page.substring(end);
     }
 
     private static List<Path> files(Path fileOrFolder) throws IOException {
