@@ -103,7 +103,8 @@ class FilesBrowserTest {
         Files.writeString(bad, "{\"format\": 1, \"mode\": \"function plot\", \"constraints\": [{\"t\": 10, \"y\": \"high\"}]}");
         String before = page.status();
         try (JvmSketch desktop = new JvmSketch()) {
-            String desktopWords = desktop.sketch.open(bad.toFile()).replace(folder.getFileName() + "/bad.json", "bad.json");
+            String desktopWords = quietly(() -> desktop.sketch.open(bad.toFile()))
+                    .replace(folder.getFileName() + "/bad.json", "bad.json");
             page.driver.findElement(By.id("picker")).sendKeys(bad.toString());
             page.waitUntil("the refusal", () -> page.message().startsWith("cannot open bad.json"));
             assertEquals(desktopWords, page.message());
@@ -133,6 +134,20 @@ class FilesBrowserTest {
         assertTrue(page.buttonRowHeight() > 0, "a finger gets the row of buttons");
         int buttons = ((Number) page.script("return document.querySelectorAll('#keys button').length;")).intValue();
         assertEquals(TouchKeys.of(1, false).size(), buttons, "the curve mode's buttons");
+    }
+
+    /** What {@code opening} says, without the line the desktop's opener also prints on the console for a terminal. */
+    private static String quietly(java.util.function.Supplier<String> opening) {
+        java.io.PrintStream console = System.err;
+        java.io.ByteArrayOutputStream printed = new java.io.ByteArrayOutputStream();
+        System.setErr(new java.io.PrintStream(printed, true, StandardCharsets.UTF_8));
+        try {
+            String said = opening.get();
+            assertEquals(said + System.lineSeparator(), printed.toString(StandardCharsets.UTF_8), "the console's line is the message");
+            return said;
+        } finally {
+            System.setErr(console);
+        }
     }
 
     /** Whether the download of {@code name} has arrived whole (chromium writes a .crdownload until then). */

@@ -1,6 +1,7 @@
 package lagrange.web;
 
 import java.io.IOException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
@@ -9,62 +10,89 @@ import java.util.Collections;
 import java.util.List;
 import java.util.Locale;
 import java.util.stream.Stream;
+import lagrange.files.StateLink;
 import org.openqa.selenium.interactions.Actions;
 
 /**
- * The web build's numbers for BENCHMARKS.md, in headless chromium (60 frames a second):
- * the time from the start of the page to its first frame, the draw call's time per frame while a
- * point is dragged at 1920 x 1080 (hundreds of frames, median and 90th percentile), and the
- * download. Run by hand, not by the tests: {@code mvn -q test-compile exec:exec
- * -Dexec.executable=java -Dexec.classpathScope=test -Dexec.args="-cp %classpath lagrange.web.WebBenchmark
- * target/web"} (any number of built folders, each measured in turn, back to back).
+ * The web build's numbers for BENCHMARKS.md, in headless chromium at 60 frames a second: the
+ * time from the start of the page to its first frame, the draw call's time per frame while a
+ * point is dragged at 1920 x 1080 in each mode (and in the reference frame, the lecture's Part
+ * A, in the same page: hundreds of frames each, median and 90th percentile), and the download.
+ * Run by hand, not by the tests: {@code java -cp <the test classpath> lagrange.web.WebBenchmark
+ * target/web [another build...]}, each build measured in turn, back to back.
  */
 public final class WebBenchmark {
 
     private static final int WIDTH = 1920;
     private static final int HEIGHT = 1080;
-    private static final int MOVES = 400;
+    private static final int MOVES = 300;
+
+    /** A scene: what the page opens (a query or a link), and the point dragged, in stage units. */
+    private record Scene(String name, String suffix, double x, double y) {
+    }
 
     private WebBenchmark() {
     }
 
     public static void main(String[] args) throws IOException {
+        List<Scene> scenes = List.of(
+                new Scene("reference (Part A as the lecture draws it)", "?reference", 200, 200),
+                new Scene("function plot", link("1-part-a-five-points"), 200, 200),
+                new Scene("pyramid (practice 4, t* = 300)", link("5-practice-4-cubic-subdivision"), 250, 300),
+                new Scene("curve (6 points, level 3)", link("7-curve-uniform-loop"), 200, 300),
+                new Scene("animation (practice 2)", link("3-practice-2-parabola"), 300, 150));
         for (String folder : args) {
-            try (WebPage page = WebPage.start(WIDTH, HEIGHT, 1)) {
-                page.open(Path.of(folder), "?reference");
+            try (WebPage page = WebPage.start(WIDTH, HEIGHT + 200, 1)) {
+                page.open(Path.of(folder), "");
                 page.fitViewport(WIDTH, HEIGHT);
-                measure(page, Path.of(folder));
+                System.out.printf(Locale.ROOT, "%s: download %,d bytes; first frame %s%n", folder, bytes(Path.of(folder)),
+                        firstFrames(page, Path.of(folder)));
+                for (Scene scene : scenes) {
+                    page.open(Path.of(folder), scene.suffix());
+                    System.out.printf(Locale.ROOT, "  %s: %s%n", scene.name(), drag(page, scene));
+                }
             }
         }
     }
 
-    private static void measure(WebPage page, Path folder) throws IOException {
+    private static String link(String example) throws IOException {
+        return "#" + StateLink.encode(Files.readString(Path.of("data/examples", example + ".json"), StandardCharsets.UTF_8));
+    }
+
+    /** Five loads' first frame, from the start of the navigation: median and range. */
+    private static String firstFrames(WebPage page, Path folder) {
         List<Double> starts = new ArrayList<>();
         for (int run = 0; run < 5; run++) {
-            page.open(folder, "?reference");
+            page.driver.get("about:blank");
+            page.open(folder, "");
             starts.add(((Number) page.script("return window.lagrange.firstFrameMs;")).doubleValue());
         }
-        List<Double> viewport = page.numbers("return [document.documentElement.clientWidth, document.documentElement.clientHeight];");
-        double scale = Math.min(viewport.get(0), viewport.get(1)) / 600;
-        double left = (viewport.get(0) - 600 * scale) / 2;
-        double top = (viewport.get(1) - 600 * scale) / 2;
+        Collections.sort(starts);
+        return String.format(Locale.ROOT, "%.0f ms (median of 5, %.0f to %.0f)", starts.get(2), starts.get(0), starts.get(4));
+    }
+
+    /** The draw call's times while the scene's point is dragged up and down. */
+    private static String drag(WebPage page, Scene scene) {
+        int[] from = page.viewport(scene.x(), scene.y());
+        if (scene.suffix().equals("?reference")) { // the reference page lays out its own square
+            double scale = Math.min(WIDTH, HEIGHT) / 600.0;
+            from = new int[] {(int) ((WIDTH - 600 * scale) / 2 + scale * scene.x()), (int) ((HEIGHT - 600 * scale) / 2 + scale * scene.y())};
+        }
         page.script("window.lagrange.drawTimes = [];");
-        Actions drag = new Actions(page.driver, Duration.ofMillis(16))
-                .moveToLocation((int) (left + scale * 200), (int) (top + scale * 200)).clickAndHold();
+        Actions drag = new Actions(page.driver, Duration.ofMillis(16)).moveToLocation(from[0], from[1]).clickAndHold();
         for (int i = 0; i < MOVES; i++) {
-            drag.moveToLocation((int) (left + scale * 200), (int) (top + scale * (200 + (i % 100))));
+            drag.moveToLocation(from[0], from[1] + (i % 60 < 30 ? i % 30 : 30 - i % 30) * 2);
         }
         drag.release().perform();
         List<Double> times = new ArrayList<>(page.numbers("return window.lagrange.drawTimes;"));
         Collections.sort(times);
-        long bytes;
+        return String.format(Locale.ROOT, "%d frames, median %.2f ms, 90th percentile %.2f ms, most %.2f ms",
+                times.size(), times.get(times.size() / 2), times.get(times.size() * 9 / 10), times.get(times.size() - 1));
+    }
+
+    private static long bytes(Path folder) throws IOException {
         try (Stream<Path> files = Files.walk(folder)) {
-            bytes = files.filter(Files::isRegularFile).mapToLong(f -> f.toFile().length()).sum();
+            return files.filter(Files::isRegularFile).mapToLong(f -> f.toFile().length()).sum();
         }
-        Collections.sort(starts);
-        System.out.printf(Locale.ROOT, "%s: viewport %.0f x %.0f; %d frames while dragging: median %.2f ms, 90th %.2f ms;"
-                        + " first frame %.0f ms (median of 5, %.0f..%.0f); download %,d bytes%n",
-                folder, viewport.get(0), viewport.get(1), times.size(), times.get(times.size() / 2),
-                times.get(times.size() * 9 / 10), starts.get(2), starts.get(0), starts.get(4), bytes);
     }
 }
