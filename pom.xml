@@ -260,10 +260,11 @@
         <property><name>!skipWeb</name></property>
       </activation>
       <properties>
-        <!-- JAVASCRIPT or WEBASSEMBLY_GC: BENCHMARKS.md says which is shipped, and why -->
-        <web.target>JAVASCRIPT</web.target>
-        <!-- lagrange.js, or lagrange.wasm with -Dweb.target=WEBASSEMBLY_GC -->
-        <web.code>lagrange.js</web.code>
+        <!-- WEBASSEMBLY_GC (lagrange.wasm, its bytes inside the page) or JAVASCRIPT (lagrange.js):
+             -Dweb.target=JAVASCRIPT -Dweb.code=lagrange.js builds the other. WebAssembly is shipped:
+             its frames while dragging are 2 to 6 times faster, see BENCHMARKS.md -->
+        <web.target>WEBASSEMBLY_GC</web.target>
+        <web.code>lagrange.wasm</web.code>
       </properties>
       <build>
         <plugins>

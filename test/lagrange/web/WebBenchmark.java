@@ -11,7 +11,8 @@ import java.util.List;
 import java.util.Locale;
 import java.util.stream.Stream;
 import lagrange.files.StateLink;
-import org.openqa.selenium.interactions.Actions;
+import org.openqa.selenium.interactions.PointerInput;
+import org.openqa.selenium.interactions.Sequence;
 
 /**
  * The web build's numbers for BENCHMARKS.md, in headless chromium at 60 frames a second: the
@@ -28,19 +29,18 @@ public final class WebBenchmark {
     private static final int MOVES = 300;
 
     /** A scene: what the page opens (a query or a link), and the point dragged, in stage units. */
-    private record Scene(String name, String suffix, double x, double y) {
+    record Scene(String name, String suffix, double x, double y) {
     }
 
     private WebBenchmark() {
     }
 
     public static void main(String[] args) throws IOException {
-        List<Scene> scenes = List.of(
+        List<Scene> scenes = new ArrayList<>(List.of(
                 new Scene("reference (Part A as the lecture draws it)", "?reference", 200, 200),
-                new Scene("function plot", link("1-part-a-five-points"), 200, 200),
-                new Scene("pyramid (practice 4, t* = 300)", link("5-practice-4-cubic-subdivision"), 250, 300),
-                new Scene("curve (6 points, level 3)", link("7-curve-uniform-loop"), 200, 300),
-                new Scene("animation (practice 2)", link("3-practice-2-parabola"), 300, 150));
+                new Scene("function plot, the lecture's 5 points", link("1-part-a-five-points"), 200, 200),
+                new Scene("pyramid, practice 4 at t* = 300", link("5-practice-4-cubic-subdivision"), 250, 300)));
+        scenes.addAll(BenchmarkScenes.desktops());
         for (String folder : args) {
             try (WebPage page = WebPage.start(WIDTH, HEIGHT + 200, 1)) {
                 page.open(Path.of(folder), "");
@@ -73,18 +73,27 @@ public final class WebBenchmark {
 
     /** The draw call's times while the scene's point is dragged up and down. */
     private static String drag(WebPage page, Scene scene) {
-        int[] from = page.viewport(scene.x(), scene.y());
+        int[] from;
         if (scene.suffix().equals("?reference")) { // the reference page lays out its own square
             double scale = Math.min(WIDTH, HEIGHT) / 600.0;
             from = new int[] {(int) ((WIDTH - 600 * scale) / 2 + scale * scene.x()), (int) ((HEIGHT - 600 * scale) / 2 + scale * scene.y())};
+        } else {
+            from = page.viewport(scene.x(), scene.y());
         }
         page.script("window.lagrange.drawTimes = [];");
-        Actions drag = new Actions(page.driver, Duration.ofMillis(16)).moveToLocation(from[0], from[1]).clickAndHold();
-        for (int i = 0; i < MOVES; i++) {
-            drag.moveToLocation(from[0], from[1] + (i % 60 < 30 ? i % 30 : 30 - i % 30) * 2);
+        PointerInput mouse = new PointerInput(PointerInput.Kind.MOUSE, "mouse");
+        Sequence drag = new Sequence(mouse, 0)
+                .addAction(mouse.createPointerMove(Duration.ZERO, PointerInput.Origin.viewport(), from[0], from[1]))
+                .addAction(mouse.createPointerDown(PointerInput.MouseButton.LEFT.asArg()));
+        for (int i = 0; i < MOVES; i++) { // a frame's time a move: every frame redraws what moved
+            drag.addAction(mouse.createPointerMove(Duration.ofMillis(16), PointerInput.Origin.viewport(),
+                    from[0], from[1] + (i % 60 < 30 ? i % 30 : 30 - i % 30) * 2));
         }
-        drag.release().perform();
+        page.driver.perform(List.of(drag.addAction(mouse.createPointerUp(PointerInput.MouseButton.LEFT.asArg()))));
         List<Double> times = new ArrayList<>(page.numbers("return window.lagrange.drawTimes;"));
+        if (times.isEmpty()) {
+            return "no frame drawn: " + page.script("return window.lagrange.problem || 'no problem noted';");
+        }
         Collections.sort(times);
         return String.format(Locale.ROOT, "%d frames, median %.2f ms, 90th percentile %.2f ms, most %.2f ms",
                 times.size(), times.get(times.size() / 2), times.get(times.size() * 9 / 10), times.get(times.size() - 1));
