@@ -32,9 +32,4 @@ final class Pictures {
             context.drawImage(image, sx, sy, sw, sh, x, y, width, height);
         }
     }
-
-    /** Whether every picture drawn so far can be drawn now. */
-    boolean allDecoded() {
-        return decoded.values().stream().allMatch(image -> image.getNaturalWidth() > 0);
-    }
 }

@@ -16,13 +16,11 @@ import lagrange.view.Frame;
 import lagrange.view.Header;
 import lagrange.view.NumberedDisk;
 import lagrange.view.Opener;
-import lagrange.view.Presenter;
 import lagrange.view.View;
 import lagrange.view.animation.AnimationView;
 import lagrange.view.curve.SubdivisionCurveView;
 import lagrange.view.plot.FunctionPlotView;
 import lagrange.view.samples.FunctionSamplesView;
-import lagrange.window.Arguments;
 import lagrange.window.Layout;
 
 /**
@@ -45,7 +43,7 @@ public final class WebSketch {
     private final List<View> views;
     private final Header header;
     private final Frame frame;
-    private final Presenter presenter;
+    private final WebLesson lesson;
     private final Opener opener;
     private final File data;
     private final WebSnapshots snapshots;
@@ -76,7 +74,7 @@ public final class WebSketch {
                 new AnimationView(AnimationView.model(SIZE, SIZE), fonts, SIZE, SIZE),
                 new FunctionSamplesView(new FunctionSamples(points), fonts));
         opener = new Opener(new File(data, "examples"), pictures, views);
-        presenter = new Presenter(fonts);
+        lesson = new WebLesson(fonts, opener, data, this::show);
     }
 
     /** The page's title, as the window's: the author's title. */
@@ -109,7 +107,7 @@ public final class WebSketch {
 
     private Frame.Content content(long millis) {
         return new Frame.Content(views.get(current), current, views.size(), messages(millis),
-                presenter.isOn() ? List.of(presenter.panel(mode())) : List.of(), presenter.isOn() ? presenter.line() : "");
+                lesson.panels(mode()), lesson.line());
     }
 
     /** The mode's message and the sketch's (a notice, or what opening did), as the header shows them. */
@@ -126,12 +124,7 @@ public final class WebSketch {
     /** What a snapshot of the current state holds: the view's data, and the lesson's page when one is on. */
     public JsonObject snapshot() {
         JsonObject snapshot = views.get(current).snapshot();
-        if (presenter.isOn()) { // so that snapping every page gives a printable set
-            snapshot.put("lesson", presenter.json());
-            if (!presenter.title().isEmpty()) {
-                snapshot.put("title", presenter.title());
-            }
-        }
+        lesson.mark(snapshot);
         return snapshot;
     }
 
@@ -146,7 +139,7 @@ public final class WebSketch {
     }
 
     public boolean inLesson() {
-        return presenter.isOn();
+        return lesson.isOn();
     }
 
     public String modeName() {
@@ -189,15 +182,11 @@ public final class WebSketch {
         notice = Notice.NONE;
         opening = "";
         char key = typed.key();
-        if (lessonKey(typed)) {
+        if (lesson.key(typed, mode())) {
             return Request.NONE;
         }
         if (key == 'l' || key == 'L') {
-            if (presenter.isOn()) {
-                presenter.leave();
-            } else {
-                startLesson();
-            }
+            lesson.toggle();
         } else if (key == Key.TAB) {
             mode().release(); // a drag goes on in no mode but the one it began in
             current = (current + 1) % views.size();
@@ -233,32 +222,6 @@ public final class WebSketch {
     /** Shows a notice for a few seconds, as the desktop says where a snapshot went. */
     public void notice(String text, long millis) {
         notice = new Notice(text, millis);
-    }
-
-    private void startLesson() {
-        List<File> pages = DataFiles.jsonFiles(data, Arguments.LECTURE_LESSON);
-        showPage(presenter.start(pages, Arguments.LECTURE_LESSON, opener));
-    }
-
-    private void showPage(Opener.Opened opened) {
-        show(opened.message().startsWith("opened ") ? new Opener.Opened(opened.view(), "") : opened);
-    }
-
-    private boolean lessonKey(Key typed) {
-        if (!presenter.isOn()) {
-            return false;
-        }
-        int direction = Presenter.direction(typed.key(), typed.keyCode());
-        if (direction != 0) {
-            mode().release();
-            showPage(presenter.step(direction, opener));
-            return true;
-        }
-        if (typed.key() == Key.ENTER) {
-            presenter.toggleReveal();
-            return true;
-        }
-        return false;
     }
 
     private void show(Opener.Opened opened) {
