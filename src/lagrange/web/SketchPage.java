@@ -194,6 +194,7 @@ final class SketchPage {
         if (snap != null) { // this frame, drawn without the notice, is the picture
             PageFiles.downloadPicture(surface.element, snap.pictureName());
             PageFiles.download(snap.jsonName(), "application/json", snap.json());
+            PageFiles.download(snap.svgName(), "image/svg+xml", snap.svg());
             Browser.noteText("snapJson", snap.json());
         }
         spoken.status(sketch.modeName() + ": " + sketch.status().replace('\n', ' '));

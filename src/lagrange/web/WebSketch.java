@@ -4,6 +4,7 @@ import java.io.File;
 import java.util.List;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.draw.Canvas;
+import lagrange.draw.SvgCanvas;
 import lagrange.files.DataFiles;
 import lagrange.files.JsonObject;
 import lagrange.mode.Area;
@@ -100,7 +101,10 @@ public final class WebSketch {
             return null;
         }
         snapRequested = false;
-        WebSnapshots.Snap snap = snapshots.snap(snapshot(), layout, ratio);
+        // the same frame again as vector shapes, its texts measured as the page's were
+        SvgCanvas vector = new SvgCanvas(canvas.width(), canvas.height(), canvas);
+        frame.draw(vector, layout, content);
+        WebSnapshots.Snap snap = snapshots.snap(snapshot(), layout, ratio, vector.svg());
         notice = new Notice(snap.message(), millis);
         return snap;
     }

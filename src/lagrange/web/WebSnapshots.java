@@ -10,15 +10,15 @@ import lagrange.mode.PictureNumbering;
 import lagrange.window.Layout;
 
 /**
- * 'p' in the page: the frame as Pnnn.png and the data that made it as Pnnn.json, both
- * downloaded, numbered on from the last snapshot taken in this page. Each JSON is also kept in
+ * 'p' in the page: the frame as Pnnn.png, the data that made it as Pnnn.json and the same frame
+ * as a vector picture Pnnn.svg, all downloaded, numbered on from the last snapshot taken in this page. Each JSON is also kept in
  * the page's pictures/ (in memory), as the desktop keeps its snapshots: so the numbering goes on
  * from them, and the next example key reaches them after the examples, as 'o' does on a desktop.
  */
 public final class WebSnapshots {
 
-    /** A snapshot to download: its files' base name (P000), its JSON text, and what to tell the user. */
-    public record Snap(String baseName, String json, String message) {
+    /** A snapshot to download: its files' base name (P000), its JSON text, its SVG, and what to tell the user. */
+    public record Snap(String baseName, String json, String svg, String message) {
 
         public String pictureName() {
             return baseName + ".png";
@@ -26,6 +26,10 @@ public final class WebSnapshots {
 
         public String jsonName() {
             return baseName + ".json";
+        }
+
+        public String svgName() {
+            return baseName + ".svg";
         }
     }
 
@@ -40,7 +44,7 @@ public final class WebSnapshots {
      * view.x + view.scale * stage unit (likewise y), in the picture's own pixels, so times the
      * screen's {@code ratio} of device pixels to the page's.
      */
-    public Snap snap(JsonObject data, Layout layout, double ratio) {
+    public Snap snap(JsonObject data, Layout layout, double ratio, String svg) {
         data.put("view", new JsonObject()
                 .put("x", layout.stageX() * ratio)
                 .put("y", layout.stageY() * ratio)
@@ -60,6 +64,6 @@ public final class WebSnapshots {
         } catch (IOException unwritten) {
             kept = " (not kept in the page: " + unwritten.getMessage() + ")";
         }
-        return new Snap(baseName, json, "downloaded " + baseName + ".png and " + baseName + ".json" + kept);
+        return new Snap(baseName, json, svg, "downloaded " + baseName + ".png, " + baseName + ".json and " + baseName + ".svg" + kept);
     }
 }

@@ -22,7 +22,7 @@ import org.junit.jupiter.api.Test;
 import org.openqa.selenium.By;
 
 /**
- * Files in the page: 'p' downloads the picture and its JSON, a link holds a state and opens it
+ * Files in the page: 'p' downloads the picture, its JSON and its SVG, a link holds a state and opens it
  * (and a damaged one is refused), a file dropped on the page opens, a bad file picked is
  * refused in the desktop's words and changes nothing.
  */
@@ -49,9 +49,12 @@ class FilesBrowserTest {
     }
 
     @Test
-    void pDownloadsThePictureAndItsJsonNumberedOn() throws IOException, ReadProblem {
+    void pDownloadsThePictureItsJsonAndItsSvgNumberedOn() throws IOException, ReadProblem {
         page.type("p");
-        page.waitUntil("P000.png and P000.json", () -> done("P000.png") && done("P000.json"));
+        page.waitUntil("P000.png, P000.json and P000.svg", () -> done("P000.png") && done("P000.json") && done("P000.svg"));
+        String svg = Files.readString(page.downloads.resolve("P000.svg"), StandardCharsets.UTF_8);
+        assertTrue(svg.startsWith("<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"1280\" height=\"720\""), svg.substring(0, 120));
+        assertTrue(svg.contains("function plot"), "the header's texts as text");
         BufferedImage picture = ImageIO.read(page.downloads.resolve("P000.png").toFile());
         assertEquals(1280, picture.getWidth());
         assertEquals(720, picture.getHeight());
@@ -60,7 +63,7 @@ class FilesBrowserTest {
         Map<?, ?> view = (Map<?, ?>) json.get("view");
         List<Double> stage = page.numbers("return window.lagrange.stage;");
         assertEquals(stage.get(2), ((Number) view.get("scale")).doubleValue(), 1e-12, "where the stage lies in the picture");
-        assertTrue(page.message().contains("downloaded P000.png and P000.json"), page.message());
+        assertTrue(page.message().contains("downloaded P000.png, P000.json and P000.svg"), page.message());
         page.type("p");
         page.waitUntil("P001.png and P001.json", () -> done("P001.png") && done("P001.json"));
     }
