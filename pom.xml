@@ -19,6 +19,7 @@
     <!-- where the fuzz targets' Surefire run reports, below target/: .ci/run's fuzzing gives
          its own (-Dfuzz.reports=fuzz/reports), so that the closing count stays the test command's -->
     <fuzz.reports>surefire-reports</fuzz.reports>
+    <teavm.version>0.16.0</teavm.version>
     <!-- the classes the mutation profile mutates; narrow it while working on a few:
          mvn -q -Pmutation verify -Dpit.classes='lagrange.plot.*' -->
     <pit.classes>lagrange.*</pit.classes>
@@ -112,6 +113,33 @@
       <version>1.24.1</version>
       <scope>test</scope>
     </dependency>
+    <dependency>
+      <!-- the browser shell (lagrange.web) compiles against TeaVM's class library and its
+           browser APIs; provided: TeaVM itself is the runtime there, and the jar holds none of it -->
+      <groupId>org.teavm</groupId>
+      <artifactId>teavm-classlib</artifactId>
+      <version>${teavm.version}</version>
+      <scope>provided</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.teavm</groupId>
+      <artifactId>teavm-jso-apis</artifactId>
+      <version>${teavm.version}</version>
+      <scope>provided</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.teavm</groupId>
+      <artifactId>teavm-core</artifactId>
+      <version>${teavm.version}</version>
+      <scope>provided</scope>
+    </dependency>
+    <dependency>
+      <!-- the browser tests drive Debian's chromium through its chromedriver: no driver download -->
+      <groupId>org.seleniumhq.selenium</groupId>
+      <artifactId>selenium-java</artifactId>
+      <version>4.53.0</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>
@@ -129,6 +157,11 @@
       <resource>
         <directory>src</directory>
         <targetPath>source</targetPath>
+      </resource>
+      <!-- what TeaVM reads from the classpath while it compiles the web build: its plugin
+           lagrange.web.BrowserClassLibrary (on the JVM nothing reads it) -->
+      <resource>
+        <directory>web/classpath</directory>
       </resource>
     </resources>
     <testResources>
@@ -211,8 +244,9 @@
             <java.util.logging.config.file>${project.basedir}/test/logging.properties</java.util.logging.config.file>
           </systemPropertyVariables>
           <!-- the fuzz targets run in a JVM of their own (below): Jazzer's agent, which they
-               install, then stays out of every other test's classes -->
-          <excludes><exclude>lagrange/fuzz/**</exclude></excludes>
+               install, then stays out of every other test's classes; the web build's browser tests
+               need target/web, made after the unit tests: the web profile runs them with Failsafe -->
+          <excludes><exclude>lagrange/fuzz/**</exclude><exclude>lagrange/web/*BrowserTest.java</exclude></excludes>
         </configuration>
         <executions>
           <execution>
@@ -314,6 +348,13 @@
         </executions>
       </plugin>
       <plugin>
+        <!-- the web profile's compiler; named here, before exec-maven-plugin, only so that in the
+             phase they share TeaVM compiles the code before WebFolder writes the page around it -->
+        <groupId>org.teavm</groupId>
+        <artifactId>teavm-maven-plugin</artifactId>
+        <version>${teavm.version}</version>
+      </plugin>
+      <plugin>
         <!-- 3.6.4 is the newest that runs on Maven 3.8.7 -->
         <groupId>org.codehaus.mojo</groupId>
         <artifactId>exec-maven-plugin</artifactId>
@@ -326,6 +367,97 @@
   </build>
 
   <profiles>
+    <profile>
+      <!-- mvn -q -Pweb package -DskipTests: the sketch for a browser in target/web/ (index.html,
+           the code TeaVM compiled from src/, the fonts, the data). On unless -DskipWeb, so that
+           the README's test command builds it after the unit tests and before the browser tests
+           (lagrange.web.*BrowserTest, run by Failsafe on what was built). -->
+      <id>web</id>
+      <activation>
+        <property><name>!skipWeb</name></property>
+      </activation>
+      <properties>
+        <!-- WEBASSEMBLY_GC (lagrange.wasm, its bytes inside the page) or JAVASCRIPT (lagrange.js):
+             -Dweb.target=JAVASCRIPT -Dweb.code=lagrange.js builds the other. WebAssembly is shipped:
+             its frames while dragging are 2 to 6 times faster, see BENCHMARKS.md -->
+        <web.target>WEBASSEMBLY_GC</web.target>
+        <web.code>lagrange.wasm</web.code>
+      </properties>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.teavm</groupId>
+            <artifactId>teavm-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <!-- what lagrange.wasm needs beside it, and nothing else in a JavaScript build -->
+                <id>web-wasm-runtime</id>
+                <phase>prepare-package</phase>
+                <goals><goal>copy-webassembly-gc-runtime</goal></goals>
+                <configuration>
+                  <targetDirectory>${project.build.directory}/web-code</targetDirectory>
+                  <runtimeFileName>lagrange.wasm-runtime.js</runtimeFileName>
+                </configuration>
+              </execution>
+              <execution>
+                <id>web-code</id>
+                <phase>prepare-package</phase>
+                <goals><goal>compile</goal></goals>
+                <configuration>
+                  <mainClass>lagrange.web.Page</mainClass>
+                  <targetType>${web.target}</targetType>
+                  <targetDirectory>${project.build.directory}/web-code</targetDirectory>
+                  <targetFileName>${web.code}</targetFileName>
+                  <minifying>true</minifying>
+                  <optimizationLevel>ADVANCED</optimizationLevel>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <!-- then target/web/: index.html with the data inside, the code and the faces beside it -->
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>web-folder</id>
+                <phase>prepare-package</phase>
+                <goals><goal>java</goal></goals>
+                <configuration>
+                  <mainClass>lagrange.page.WebFolder</mainClass>
+                  <arguments>
+                    <argument>${project.basedir}/web</argument>
+                    <argument>${project.build.directory}/web-code/${web.code}</argument>
+                    <argument>${project.basedir}/data</argument>
+                    <argument>${project.build.directory}/web</argument>
+                    <!-- and inside the jar, which the project page (w, or the page argument) copies beside itself -->
+                    <argument>${project.build.outputDirectory}/applet</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <!-- the browser tests (lagrange.web.*BrowserTest) on what the package phase built -->
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-failsafe-plugin</artifactId>
+            <version>3.5.2</version>
+            <configuration>
+              <includes><include>lagrange/web/*BrowserTest.java</include></includes>
+              <systemPropertyVariables>
+                <java.util.logging.config.file>${project.basedir}/test/logging.properties</java.util.logging.config.file>
+              </systemPropertyVariables>
+            </configuration>
+            <executions>
+              <execution>
+                <id>browser-tests</id>
+                <goals><goal>integration-test</goal><goal>verify</goal></goals>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
     <profile>
       <!-- mvn -q -Pbench verify: skips the tests and runs every JMH benchmark once in the verify
            phase; results in target/jmh-result.txt. JMH is a test-scope dependency: the sketch
@@ -391,8 +523,12 @@
             </dependencies>
             <configuration>
               <targetClasses><param>${pit.classes}</param></targetClasses>
-              <!-- the shell and the views (drawn and checked by the pixel tests, as before they left the shell) -->
-              <excludedClasses><param>lagrange.sketch.*</param><param>lagrange.view.*</param><param>lagrange.draw.*</param></excludedClasses>
+              <!-- the shell and the views (drawn and checked by the pixel tests, as before they left the shell);
+                   the browser shell runs only in a browser, compiled by TeaVM: its browser tests check it -->
+              <excludedClasses>
+                <param>lagrange.sketch.*</param><param>lagrange.view.*</param><param>lagrange.draw.*</param>
+                <param>lagrange.web.*</param>
+              </excludedClasses>
               <targetTests><param>lagrange.*</param></targetTests>
               <excludedTestClasses>
                 <param>lagrange.sketch.*</param>
@@ -403,6 +539,7 @@
                 <!-- install Jazzer's agent into the minion; the unit tests of what they read
                      (ExplanationTest, PageUrlsTest, ArgumentsTest, the files' tests) kill the mutants -->
                 <param>lagrange.fuzz.*</param>
+                <param>lagrange.web.*</param>
               </excludedTestClasses>
               <mutators><mutator>DEFAULTS</mutator></mutators>
               <mutationThreshold>90</mutationThreshold>

@@ -37,7 +37,7 @@ public final class PageEntries {
     /** The whole page for this author, with no face, snapshot, source or explanation. */
     public static String pageOf(String title, String name, String email, String problem) {
         return PageHtml.html(new PageHtml.Content(new PageAuthor(title, name, email, problem), null, "", List.of(), 0,
-                false, null));
+                false, null, false, java.util.Map.of()));
     }
 
     /** The page's defaults, which an author.json that gives none leaves: title, name. */
