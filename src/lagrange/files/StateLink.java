@@ -77,7 +77,8 @@ public final class StateLink {
         try {
             while (!inflater.finished()) {
                 int made = inflater.inflate(chunk);
-                if (made == 0 && (inflater.needsInput() || inflater.needsDictionary())) {
+                // an empty state ends as it starts: finished, with nothing made
+                if (made == 0 && !inflater.finished() && (inflater.needsInput() || inflater.needsDictionary())) {
                     throw new ReadProblem("", "is cut short: its state ends before it does; copy the whole link");
                 }
                 text.write(chunk, 0, made);

@@ -134,4 +134,11 @@ class StateLinkTest {
     private static String reason(String link) {
         return assertThrows(ReadProblem.class, () -> StateLink.decode(link), link).reason();
     }
+
+    /** Found by StateLinkFuzzTest: an empty state came back "cut short", as its inflater ends at once. */
+    @org.junit.jupiter.api.Test
+    void anEmptyStateComesBackEmpty() throws ReadProblem {
+        org.junit.jupiter.api.Assertions.assertEquals("", StateLink.decode(StateLink.encode("")));
+        org.junit.jupiter.api.Assertions.assertEquals("", StateLink.decode(StateLink.encode(" \n ")));
+    }
 }
