@@ -109,7 +109,7 @@ final class JsonText {
             case 'u' -> unicode();
             default -> {
                 at--;
-                throw problem("an unknown escape \\" + c);
+                throw problem(printable(c) ? "an unknown escape \\" + c : "an unknown escape: \\ before " + shown(c));
             }
         };
     }
@@ -117,7 +117,8 @@ final class JsonText {
     private char unicode() {
         String hex = text.substring(at, Math.min(at + 4, text.length()));
         if (!hex.matches("[0-9a-fA-F]{4}")) {
-            throw problem("four hex digits expected after \\u, not \"" + hex + "\"");
+            throw problem("four hex digits expected after \\u, not "
+                    + (hex.chars().allMatch(c -> printable((char) c)) ? "\"" + hex + "\"" : shown(hex)));
         }
         at += 4;
         return (char) Integer.parseInt(hex, 16);
@@ -177,6 +178,25 @@ final class JsonText {
         char c = peek();
         at++;
         return c;
+    }
+
+    /** True for a character a message can show as itself: printable ASCII. */
+    static boolean printable(char c) {
+        return c >= ' ' && c < 127;
+    }
+
+    /** A character as a message names it: 'q' when printable, else its code point, U+000D. */
+    static String shown(char c) {
+        return printable(c) ? "'" + c + "'" : "U+" + Integer.toHexString(0x10000 | c).substring(1).toUpperCase();
+    }
+
+    /** Characters as a message names them, one by one: 'a' U+000D. */
+    private static String shown(String text) {
+        StringBuilder out = new StringBuilder();
+        for (char c : text.toCharArray()) {
+            out.append(out.length() == 0 ? "" : " ").append(shown(c));
+        }
+        return out.toString();
     }
 
     private IllegalArgumentException problem(String what) {

@@ -59,7 +59,7 @@ public final class StateLink {
         for (int i = 0; i < body.length(); i++) {
             char c = body.charAt(i);
             if (!(c >= 'A' && c <= 'Z' || c >= 'a' && c <= 'z' || c >= '0' && c <= '9' || c == '-' || c == '_')) {
-                throw new ReadProblem("", "has " + shown(c) + " at character " + (MARK.length() + i + 1)
+                throw new ReadProblem("", "has " + JsonText.shown(c) + " at character " + (MARK.length() + i + 1)
                         + ", which no state link holds (only letters, digits, - and _ follow " + MARK + ")");
             }
         }
@@ -119,9 +119,5 @@ public final class StateLink {
             }
         }
         return out.toString();
-    }
-
-    private static String shown(char c) {
-        return c >= ' ' && c < 127 ? "'" + c + "'" : "U+" + Integer.toHexString(0x10000 | c).substring(1).toUpperCase();
     }
 }

@@ -97,6 +97,15 @@ class JsonTextTest {
         assertEquals("at character " + character + ": " + why, e.getMessage());
     }
 
+    /** A message shows no character a reader cannot see, such as a line break after a backslash. */
+    @Test
+    void namesAnUnprintableCharacterByItsCode() {
+        assertEquals("at character 4: an unknown escape: \\ before U+000D",
+                assertThrows(IllegalArgumentException.class, () -> JsonText.parse("\"a\\\rb\"")).getMessage());
+        assertEquals("at character 4: four hex digits expected after \\u, not '1' U+0009 '2' '3'",
+                assertThrows(IllegalArgumentException.class, () -> JsonText.parse("\"\\u1\t23\"")).getMessage());
+    }
+
     @Test
     void refusesAControlCharacterInAString() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> JsonText.parse("\"a\nb\""));
