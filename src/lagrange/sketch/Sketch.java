@@ -70,14 +70,15 @@ public class Sketch extends PApplet {
     @Override
     public void settings() {
         arguments = Arguments.parse(args == null ? List.of() : List.of(args));
+        String renderer = ResizeSafeJava2D.class.getName(); // Java2D, whose window survives fast resizes
         if (arguments.present()) {
             if (arguments.display() > 0) {
-                fullScreen(arguments.display());
+                fullScreen(renderer, arguments.display());
             } else {
-                fullScreen();
+                fullScreen(renderer);
             }
         } else {
-            size(arguments.width(), arguments.height());
+            size(arguments.width(), arguments.height(), renderer);
         }
         smooth(4);
     }

@@ -213,4 +213,39 @@ final class RealWindow implements AutoCloseable {
         xdotool("windowsize", window, Integer.toString(width), Integer.toString(height));
         Thread.sleep(800);
     }
+
+    /**
+     * Resizes the window to each size in turn, {@code gapsMs} apart (cycled), without waiting for
+     * the sketch to follow: a user dragging a corner fast, or a window manager snapping sizes.
+     */
+    void resizeBurst(List<int[]> sizes, int... gapsMs) throws IOException, InterruptedException {
+        for (int k = 0; k < sizes.size(); k++) {
+            xdotool("windowsize", window, Integer.toString(sizes.get(k)[0]), Integer.toString(sizes.get(k)[1]));
+            Thread.sleep(gapsMs[k % gapsMs.length]);
+        }
+    }
+
+    /** What the window shows on the X screen now, read back through XTEST (java.awt.Robot). */
+    BufferedImage screen() throws IOException, InterruptedException, java.awt.AWTException {
+        // "X=12\nY=34\nWIDTH=..." in the window's root coordinates
+        java.util.Map<String, Integer> shell = new java.util.HashMap<>();
+        for (String line : run("xdotool", "getwindowgeometry", "--shell", window).split("\n")) {
+            String[] pair = line.trim().split("=");
+            if (pair.length == 2) {
+                shell.put(pair[0], Integer.parseInt(pair[1]));
+            }
+        }
+        return new java.awt.Robot().createScreenCapture(new java.awt.Rectangle(
+                shell.get("X"), shell.get("Y"), shell.get("WIDTH"), shell.get("HEIGHT")));
+    }
+
+    /** True when the sketch's JVM ended within {@code ms}, with its exit status 0 (ESC quits). */
+    boolean endsWithin(long ms) throws InterruptedException {
+        return sketch.waitFor(ms, TimeUnit.MILLISECONDS) && sketch.exitValue() == 0;
+    }
+
+    /** What the sketch has printed so far (its output and errors). */
+    String log() throws IOException {
+        return Files.readString(folder.resolve("sketch.log"));
+    }
 }
