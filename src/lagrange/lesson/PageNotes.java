@@ -8,7 +8,8 @@ import lagrange.files.ReadProblem;
  * slide's claim and what to try) and, optionally, its {@code "reveal"} (the answer a key shows).
  * A reveal may ask for what the drawing computes: {@link #WEIGHTS} becomes the Lagrange weights
  * at the plot's t*, over a common denominator, and {@link #TIME_FRACTION} the animation's
- * (t - a)/(b - a) at its current time.
+ * (t - a)/(b - a) at its current time; {@code {position at T}} ({@link PositionMark}) is put in as
+ * the page is read, from the page's own keyframes: where the particle is at time T.
  */
 public record PageNotes(String title, String caption, String reveal) {
 
@@ -29,7 +30,7 @@ public record PageNotes(String title, String caption, String reveal) {
         if (!file.containsKey("caption")) {
             throw new ReadProblem("caption", "is missing: a lesson's page says what to see and try in \"caption\"");
         }
-        return new PageNotes(text(file, "title"), text(file, "caption"), text(file, "reveal"));
+        return new PageNotes(text(file, "title"), text(file, "caption"), PositionMark.fill(text(file, "reveal"), file));
     }
 
     private static String text(Map<?, ?> file, String field) throws ReadProblem {
