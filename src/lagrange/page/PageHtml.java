@@ -5,8 +5,8 @@ import java.util.regex.Pattern;
 
 /**
  * The page's HTML, from what was found: the author, the face, the snapshots, the source, the
- * jar and the explanation, in the lecture's order (who, then the pictures the program made, its
- * source and the typed explanation). Every text from a file is escaped here; file names are the
+ * jar and the explanation, in the lecture's order (who, then the pictures the program made, part
+ * by part as the lecture's deliverables are, its source and the typed explanation). Every text from a file is escaped here; file names are the
  * page's own or match the snapshots' pattern. No script and no link out of the folder (but the
  * author's mailto).
  */
@@ -23,13 +23,15 @@ final class PageHtml {
      * @param author the title, name and email
      * @param face the face picture's size when it was copied beside the page, else null
      * @param faceProblem why there is no face picture, "" when there is one
+     * @param placeholders what is still the shipped placeholder ({@link Placeholders}), one sentence each
      * @param snapshots the snapshots, newest first
      * @param sourceFiles how many files source.zip holds, 0 when there is none
+     * @param listing whether source.html, the printable listing, was written
      * @param jar whether lagrange-neville.jar lies beside the page
      * @param explanation the typed explanation's Markdown, null when there is none
      */
-    record Content(PageAuthor author, ImageSize face, String faceProblem, List<SnapshotList.Entry> snapshots,
-            int sourceFiles, boolean jar, String explanation) {
+    record Content(PageAuthor author, ImageSize face, String faceProblem, List<String> placeholders,
+            List<SnapshotList.Entry> snapshots, int sourceFiles, boolean listing, boolean jar, String explanation) {
     }
 
     private PageHtml() {
@@ -41,7 +43,7 @@ final class PageHtml {
         header(out, page);
         out.append("<main>\n");
         pictures(out, page.snapshots());
-        program(out, page.sourceFiles(), page.jar());
+        program(out, page.sourceFiles(), page.listing(), page.jar());
         out.append("<section id=\"explanation\">\n<h2>How Neville's algorithm works</h2>\n")
                 .append(page.explanation() != null ? Explanation.html(page.explanation())
                         : "<p class=\"problem\">No explanation yet: write it in data/" + ProjectPage.EXPLANATION
@@ -80,6 +82,7 @@ final class PageHtml {
         }
         problem(out, author.problem());
         problem(out, page.faceProblem());
+        page.placeholders().forEach(placeholder -> problem(out, placeholder));
         out.append("</header>\n");
     }
 
@@ -96,10 +99,22 @@ final class PageHtml {
                     .append(" then w to write this page again.</p>\n");
         } else {
             out.append("<p>").append(snapshots.size()).append(snapshots.size() == 1 ? " snapshot" : " snapshots")
-                    .append(", newest first, each snapped with p in the sketch. The JSON beside each opens it")
+                    .append(", part by part, newest first in each, each snapped with p in the sketch. The JSON beside each opens it")
                     .append(" again in the sketch: press o in its window, or run <code>java -jar ")
                     .append(ProjectPage.JAR).append(' ').append(snapshots.get(0).name())
                     .append(".json</code> in this folder.</p>\n");
+        }
+        Deliverable.sort(snapshots).forEach((part, own) -> part(out, part, own));
+        out.append("</section>\n");
+    }
+
+    /** A part's own section: its heading, then its snapshots, or how to snap one. */
+    private static void part(StringBuilder out, Deliverable part, List<SnapshotList.Entry> snapshots) {
+        out.append("<section id=\"").append(part.id).append("\">\n<h3>").append(Html.escape(part.heading))
+                .append("</h3>\n");
+        if (snapshots.isEmpty()) {
+            out.append("<p>No snapshot of the ").append(part.mode())
+                    .append(" yet: TAB to it in the sketch's window, press p, then w to write this page again.</p>\n");
         }
         for (SnapshotList.Entry snapshot : snapshots) {
             figure(out, snapshot);
@@ -125,15 +140,20 @@ final class PageHtml {
         out.append("</figcaption>\n</figure>\n");
     }
 
-    private static void program(StringBuilder out, int sourceFiles, boolean jar) {
+    private static void program(StringBuilder out, int sourceFiles, boolean listing, boolean jar) {
         String sources = ProjectPage.SOURCES;
         String program = ProjectPage.JAR;
+        String printable = ProjectPage.LISTING;
         out.append("<section id=\"program\">\n<h2>The program</h2>\n<ul>\n<li>")
                 .append(sourceFiles > 0
                         ? "The source code: <a href=\"" + sources + "\">" + sources + "</a>, the " + sourceFiles
                                 + " files of src/."
                         : "The source code was not found: write this page from the project's folder (it has src/)"
                                 + " or from the jar.")
+                .append(listing
+                        ? "</li>\n<li>The source to read and print: <a href=\"" + printable + "\">" + printable
+                                + "</a>, Neville's algorithm and each part's own files, with line numbers."
+                        : "")
                 .append("</li>\n<li>")
                 .append(jar
                         ? "The interactive program: <a href=\"" + program + "\">" + program + "</a>; run it with"

@@ -17,12 +17,14 @@ import lagrange.files.DataFiles;
 /**
  * The lecture's Personal Project Page, written by the sketch: pictures/index.html with the title,
  * name, face and email of data/author.json and data/pic.jpg, every snapshot in pictures/ with a
- * caption from its JSON, a zip of the source, the jar when it lies beside the page, and the typed
- * explanation of data/explanation.md. A static page that needs nothing outside its folder.
+ * caption from its JSON, sorted into the lecture's parts, a zip of the source and its printable
+ * listing, the jar when it lies beside the page, and the typed explanation of
+ * data/explanation.md. A static page that needs nothing outside its folder. What is still the
+ * shipped placeholder (author.json, pic.jpg) is said, and the page written all the same.
  *
- * <p>It never touches a snapshot. It replaces only the three files it writes (index.html, the
- * face's copy, source.zip), and only when it wrote them before: a file of that name that it did
- * not write stops it before anything is written.
+ * <p>It never touches a snapshot. It replaces only the four files it writes (index.html, the
+ * face's copy, source.zip, source.html), and only when it wrote them before: a file of that name
+ * that it did not write stops it before anything is written.
  */
 public final class ProjectPage {
 
@@ -31,6 +33,7 @@ public final class ProjectPage {
     static final String PAGE = "index.html";
     static final String FACE = "face.jpg";
     static final String SOURCES = "source.zip";
+    static final String LISTING = "source.html";
     static final String JAR = "lagrange-neville.jar";
     static final String EXPLANATION = "explanation.md";
     static final String PICTURE = "pic.jpg";
@@ -56,6 +59,13 @@ public final class ProjectPage {
                 ProjectPage.class.getResource(SourceArchive.MARKER), working);
     }
 
+    /** {@link #write(File)}, and what it did said on {@code console} too ('w' in the window). */
+    public static Result write(File working, PrintStream console) {
+        Result result = write(working);
+        console.println(result.message());
+        return result;
+    }
+
     /**
      * {@link #ARGUMENT}: writes the page for {@code working}, says what it did on {@code out}
      * (or {@code err} when it could not), and returns the exit status, 0 when written.
@@ -79,21 +89,26 @@ public final class ProjectPage {
                         + " is not one the sketch wrote: move it away and write the page again");
             }
             int sourceFiles = replace(pictures, SOURCES, zip -> SourceArchive.write(sourceMarker, working, zip));
+            PageAuthor author = PageAuthor.read(data);
+            int listed = replace(pictures, LISTING, listing -> SourceArchive.read(sourceMarker, working,
+                    root -> SourceListing.write(root, author, listing)));
+            List<String> placeholders = Placeholders.of(author, picture);
             ImageSize face = ImageSize.of(picture);
             if (face != null) {
                 replace(pictures, FACE, copy -> (int) Files.copy(picture.toPath(), copy));
             }
             File explanation = new File(data, EXPLANATION);
             List<SnapshotList.Entry> snapshots = SnapshotList.of(pictures);
-            String html = PageHtml.html(new PageHtml.Content(PageAuthor.read(data), face, faceProblem(face, picture),
-                    snapshots, sourceFiles, new File(pictures, JAR).isFile(),
+            String html = PageHtml.html(new PageHtml.Content(author, face, faceProblem(face, picture), placeholders,
+                    snapshots, sourceFiles, listed > 0, new File(pictures, JAR).isFile(),
                     explanation.isFile() ? lenient(explanation) : null));
             replace(pictures, PAGE, out -> {
                 out.write(html.getBytes(StandardCharsets.UTF_8));
                 return 1;
             });
             return new Result(true, "wrote " + pictures.getName() + "/" + PAGE + " with " + snapshots.size()
-                    + (snapshots.size() == 1 ? " snapshot" : " snapshots") + ": open it in a browser");
+                    + (snapshots.size() == 1 ? " snapshot" : " snapshots") + ": open it in a browser"
+                    + (placeholders.isEmpty() ? "" : "; but " + String.join(", and ", placeholders)));
         } catch (IOException | RuntimeException failed) {
             return refused("a file in " + pictures + " could not be written or read (" + failed + ")");
         }
@@ -109,13 +124,17 @@ public final class ProjectPage {
         boolean ownPage = isOurPage(page);
         File face = new File(pictures, FACE);
         File sources = new File(pictures, SOURCES);
+        File listing = new File(pictures, LISTING);
         if (page.exists() && !ownPage) {
             return PAGE;
         }
         if (face.exists() && !(face.isFile() && (ownPage || sameBytes(face, picture)))) {
             return FACE;
         }
-        return sources.exists() && !(sources.isFile() && SourceArchive.isOurs(sources)) ? SOURCES : "";
+        if (sources.exists() && !(sources.isFile() && SourceArchive.isOurs(sources))) {
+            return SOURCES;
+        }
+        return listing.exists() && !SourceListing.isOurs(listing) ? LISTING : "";
     }
 
     private static String faceProblem(ImageSize face, File picture) {

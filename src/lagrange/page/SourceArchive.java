@@ -42,17 +42,31 @@ final class SourceArchive {
      * @return how many files it holds, 0 when no sources were found (and nothing was written)
      */
     static int write(URL marker, File working, OutputStream zip) throws IOException {
+        return read(marker, working, root -> root == null ? 0 : write(root, zip));
+    }
+
+    /** What is done with the sources' root folder (null when there are none). */
+    interface Reading<T> {
+        T read(Path root) throws IOException;
+    }
+
+    /**
+     * Hands the root of the program's sources to {@code reading}: the jar's source/ when
+     * {@code marker} lies in a jar, else {@code working}/src, or null when neither is there. The
+     * zip and the printable listing read the very same files this way.
+     */
+    static <T> T read(URL marker, File working, Reading<T> reading) throws IOException {
         URI jar = jarOf(marker);
         if (jar != null) {
             try (FileSystem files = FileSystems.newFileSystem(jar, Map.of())) {
-                return write(files.getPath("/" + FOLDER), zip);
+                return reading.read(files.getPath("/" + FOLDER));
             } catch (FileSystemAlreadyExistsException open) {
                 // opened by another part of the program (and closed by it): read it, leave it open
-                return write(FileSystems.getFileSystem(jar).getPath("/" + FOLDER), zip);
+                return reading.read(FileSystems.getFileSystem(jar).getPath("/" + FOLDER));
             }
         }
         File src = new File(working, "src");
-        return src.isDirectory() ? write(src.toPath().toRealPath(), zip) : 0;
+        return reading.read(src.isDirectory() ? src.toPath().toRealPath() : null);
     }
 
     /** The marker's URI when it lies in a jar; null when it is a plain file or there is none. */

@@ -234,7 +234,7 @@ public class Sketch extends PApplet {
         } else if (key == 'p' || key == 'P') {
             snapRequested = true;
         } else if (key == 'w' || key == 'W') {
-            notice = new Notice(ProjectPage.write(sketchFile("")).message(), millis());
+            notice = new Notice(ProjectPage.write(sketchFile(""), System.out).message(), millis()); // and on the console
         } else if (key == 'o' || key == 'O') {
             show(opener.next());
         } else if (key != CODED) {

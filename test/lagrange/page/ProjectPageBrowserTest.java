@@ -90,8 +90,9 @@ class ProjectPageBrowserTest {
             List<String[]> found = findings(Chromium.dumpDom(check));
 
             List<String[]> images = of(found, "img");
-            assertEquals(List.of("face.jpg", "P003.jpg", "P002.jpg", "P001.jpg", "P000.jpg"),
-                    images.stream().map(img -> img[0]).toList(), "the face, then the snapshots newest first");
+            assertEquals(List.of("face.jpg", "P000.jpg", "P002.jpg", "P003.jpg", "P001.jpg"),
+                    images.stream().map(img -> img[0]).toList(),
+                    "the face, then the snapshots part by part (A, B, the animation, then the unreadable one)");
             for (String[] img : images) {
                 assertEquals("true", img[1], img[0] + " loaded");
                 assertEquals(img[3], img[2], img[0] + ": the width written is the picture's own");
@@ -104,12 +105,12 @@ class ProjectPageBrowserTest {
             List<String> figures = of(found, "figure").stream().map(f -> String.join(" ", f)).toList();
             assertEquals(4, figures.size(), figures.toString());
             assertEquals("P003 P003: animation, 2 keyframes, local cubic, at t = 0.5 s\nPractice <1> & 2\n"
-                    + "lesson page 3 of 7: local control\nP003.json", figures.get(0));
+                    + "lesson page 3 of 7: local control\nP003.json", figures.get(2));
             assertTrue(figures.get(1).startsWith("P002 P002: curve by subdivision, 3 points, level 4, centripetal t-values"),
                     figures.get(1));
-            assertTrue(figures.get(2).startsWith("P001 P001: P001.json could not be read ("), figures.get(2));
-            assertTrue(figures.get(3).startsWith("P000 P000: function plot, 5 points, recursive, pyramid at t* = 300, level 2"),
-                    figures.get(3));
+            assertTrue(figures.get(3).startsWith("P001 P001: P001.json could not be read ("), figures.get(3));
+            assertTrue(figures.get(0).startsWith("P000 P000: function plot, 5 points, recursive, pyramid at t* = 300, level 2"),
+                    figures.get(0));
 
             assertEquals(PHONE, Integer.parseInt(only(found, "phoneWidth")), "nothing wider than a phone");
             for (String[] img : of(found, "phoneImg")) {
@@ -118,7 +119,7 @@ class ProjectPageBrowserTest {
 
             Path png = folder.working.resolve("screenshot.png");
             Chromium.screenshot(folder.pictures.resolve("index.html"), WIDTH, SCREEN_HEIGHT, png);
-            assertShows(ImageIO.read(png.toFile()), images.get(1));
+            assertShows(ImageIO.read(png.toFile()), images.get(3));
         }
     }
 

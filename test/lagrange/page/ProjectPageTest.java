@@ -76,13 +76,13 @@ class ProjectPageTest {
             int p010 = html.indexOf("<img src=\"P010.jpg\"");
             int p002 = html.indexOf("<img src=\"P002.jpg\"");
             int p000 = html.indexOf("<img src=\"P000.jpg\"");
-            assertTrue(0 < p010 && p010 < p002 && p002 < p000, "newest first: " + html);
+            assertTrue(0 < p002 && p002 < p000 && p000 < p010, "Part A newest first, then the animation: " + html);
             assertTrue(html.contains("<img src=\"P002.jpg\" alt=\"Snapshot P002: function plot, 3 points, iterative\""
                     + " width=\"300\" height=\"200\">"), html);
             assertTrue(html.contains("<span class=\"snapshot-name\">P000</span>: function plot, 5 points, recursive<br>\n"
                     + "<a href=\"P000.json\">P000.json</a></figcaption>"), html);
             assertTrue(html.contains("animation, 2 keyframes"), html);
-            assertTrue(html.contains("<p>3 snapshots, newest first"), html);
+            assertTrue(html.contains("<p>3 snapshots, part by part, newest first in each"), html);
             assertTrue(html.contains("java -jar lagrange-neville.jar P010.json"), "the newest as the example: " + html);
         }
     }
@@ -177,8 +177,8 @@ class ProjectPageTest {
             }
             List<String> added = new ArrayList<>();
             after.keySet().stream().filter(p -> !before.containsKey(p)).forEach(p -> added.add(p.getFileName().toString()));
-            assertEquals(List.of("face.jpg", "index.html", "source.zip"), added.stream().sorted().toList(),
-                    "only its own three files, and no temporary one left");
+            assertEquals(List.of("face.jpg", "index.html", "source.html", "source.zip"), added.stream().sorted().toList(),
+                    "only its own four files, and no temporary one left");
         }
     }
 
@@ -193,7 +193,7 @@ class ProjectPageTest {
             assertTrue(folder.html().contains("Second Writing"), folder.html());
             assertArrayEquals(Files.readAllBytes(folder.data.resolve("pic.jpg")),
                     Files.readAllBytes(folder.pictures.resolve("face.jpg")), "the new face");
-            for (String own : List.of("index.html", "face.jpg", "source.zip")) {
+            for (String own : List.of("index.html", "face.jpg", "source.zip", "source.html")) {
                 assertTrue(Files.getPosixFilePermissions(folder.pictures.resolve(own)).contains(PosixFilePermission.OTHERS_READ),
                         own + " is readable by all, as the folder's other files");
             }
@@ -202,7 +202,7 @@ class ProjectPageTest {
 
     @Test
     void refusesToReplaceAFileItDidNotWrite() throws IOException {
-        for (String foreign : List.of("index.html", "face.jpg", "source.zip")) {
+        for (String foreign : List.of("index.html", "face.jpg", "source.zip", "source.html")) {
             try (PageFolder folder = PageFolder.withAuthor()) {
                 Files.writeString(folder.pictures.resolve(foreign), "the student's own");
                 Map<Path, byte[]> before = contents(folder.pictures);
@@ -222,7 +222,7 @@ class ProjectPageTest {
         try (PageFolder folder = PageFolder.withAuthor()) {
             folder.snapshot("P004", null, Color.RED, Color.RED, Color.RED, Color.RED);
             assertEquals("wrote pictures/index.html with 1 snapshot: open it in a browser", folder.write().message());
-            assertTrue(folder.html().contains("<p>1 snapshot, newest first"), folder.html());
+            assertTrue(folder.html().contains("<p>1 snapshot, part by part, newest first in each"), folder.html());
             assertTrue(folder.html().contains("java -jar lagrange-neville.jar P004.json"), folder.html());
         }
     }

@@ -48,7 +48,9 @@ class PageArgumentTest {
             Files.copy(Path.of("data", Header.PICTURE_FILE), pictures.resolve("P004.jpg"));
 
             Run run = sketch(folder, ProjectPage.ARGUMENT);
-            assertEquals(new Run(0, "wrote pictures/index.html with 1 snapshot: open it in a browser\n", ""), run);
+            // the shipped silhouette as the face: said, and the page written all the same
+            assertEquals(new Run(0, "wrote pictures/index.html with 1 snapshot: open it in a browser; but data/pic.jpg"
+                    + " is still the shipped silhouette: put a picture of your face there\n", ""), run);
             String page = Files.readString(pictures.resolve("index.html"), StandardCharsets.UTF_8);
             assertTrue(page.contains("Argument Test") && page.contains("a@example.org")
                     && page.contains("function plot, 3 points"), page);

@@ -31,7 +31,12 @@ class ProjectPageWindowTest {
             }
             page = read(window.pictures.resolve("index.html"));
             assertTrue(page.indexOf("<img src=\"P001.jpg\" alt=\"Snapshot P001: curve by subdivision, 0 points")
-                    < page.indexOf("<img src=\"P000.jpg\""), "W wrote it again, newest first: " + page);
+                    > page.indexOf("<section id=\"part-b\">"), "W wrote it again, the curve in Part B: " + page);
+            assertTrue(page.indexOf("<section id=\"part-b\">") > page.indexOf("<img src=\"P000.jpg\""),
+                    "the plot in Part A, before it: " + page);
+            // the window's data/ holds the shipped silhouette: the console hears so at each writing
+            assertTrue(window.log().contains("wrote pictures/index.html with 2 snapshots: open it in a browser; but"
+                    + " data/pic.jpg is still the shipped silhouette"), window.log());
         }
     }
 
