@@ -154,8 +154,8 @@
       <plugin>
         <!-- mvn -q package: target/lagrange-neville.jar, the sketch and Processing's core in one
              jar for java -jar. Left out, as the Java2D renderer runs without them: JOGL and
-             gluegen (OpenGL, with their native libraries for every platform) and the Kotlin
-             standard library, which Processing's core declares and no class of it uses. -->
+             gluegen (OpenGL, with their native libraries for every platform), the Kotlin
+             standard library and ANTLR, which Processing's core declares and no class of it uses. -->
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-shade-plugin</artifactId>
         <version>3.6.2</version>
@@ -172,6 +172,9 @@
                   <exclude>org.jogamp.gluegen:*</exclude>
                   <exclude>org.jetbrains.kotlin:*</exclude>
                   <exclude>org.jetbrains:annotations</exclude>
+                  <!-- ANTLR 2, which Processing's core declares for the PDE's preprocessor: no class of
+                       the core or of the sketch refers to it (JarContentsTest checks) -->
+                  <exclude>antlr:antlr</exclude>
                 </excludes>
               </artifactSet>
               <filters>

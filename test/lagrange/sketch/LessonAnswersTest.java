@@ -65,6 +65,16 @@ class LessonAnswersTest {
     }
 
     @Test
+    void theReadmeQuotesPracticeTwosAnswerAsTheRevealComputesIt() throws Exception {
+        String readme = java.nio.file.Files.readString(java.nio.file.Path.of("README.md")).replaceAll("\\s*\\n\\s*", " ");
+        java.util.regex.Matcher quoted = Pattern.compile("practice 2's particle at t = 0.5, (\\([^)]*\\)), with its weights"
+                + " (\\([^)]*\\)/[0-9]+)").matcher(readme);
+        assertTrue(quoted.find(), "README.md no longer quotes practice 2's answer");
+        String reveal = LessonText.notes(page("Practice problem 2")).reveal();
+        assertTrue(reveal.contains("weights " + quoted.group(2) + " on A, B, C: P(0.5) = " + quoted.group(1)), reveal);
+    }
+
+    @Test
     void practiceFiveRevealsTheConstructionOnThePagesOwnNodes() throws ReadProblem {
         PageNotes notes = LessonText.notes(page("Practice problem 5"));
         String reveal = notes.reveal();
