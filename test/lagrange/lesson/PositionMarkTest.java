@@ -51,6 +51,13 @@ class PositionMarkTest {
     }
 
     @Test
+    void twoKeyframesAreEnoughForALine() {
+        // practice 1: A at 0 s, B at 2 s, halfway at 1 s
+        assertEquals("weights (1, 1)/2 on A, B: P(1) = (300, 285)", PositionMark.fill("{position at 1}",
+                Map.of("keyframes", List.of(keyframe(0, 100, 420), keyframe(2, 500, 150)))));
+    }
+
+    @Test
     void withoutTwoUsableKeyframesTheMarkSaysWhy() {
         String why = "(the position needs two or more keyframes, each with a time, x and y)";
         assertEquals(why, PositionMark.fill("{position at 1}", Map.of()));

@@ -95,6 +95,7 @@ class DeliverableTest {
         "lagrange/sketch/Sketch.java, ",
         "lagrange/plotter/Plotter.java, ",
         "lagrange/plot/notes.txt, ",
+        "lagrange/Nodes.txt, ",
         "other/Neville.java, ",
         "lagrange/mode/Nodes.java, "
     })

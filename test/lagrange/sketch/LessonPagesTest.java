@@ -60,10 +60,10 @@ class LessonPagesTest {
     /** A broken page is named, and the lesson goes on with the next; a page with no caption is named too. */
     @Test
     void aPageThatCannotBeReadIsNamedAndTheLessonGoesOn() throws Exception {
-        java.nio.file.Files.copy(new File(LESSON, "02-the-problem.json").toPath(), folder.resolve("1-good.json"));
+        java.nio.file.Files.copy(new File(LESSON, "01-the-problem.json").toPath(), folder.resolve("1-good.json"));
         java.nio.file.Files.writeString(folder.resolve("2-broken.json"), "{\"format\": 1, \"mode\": ");
         java.nio.file.Files.copy(new File("data/examples/1-part-a-five-points.json").toPath(), folder.resolve("3-no-caption.json"));
-        java.nio.file.Files.copy(new File(LESSON, "04-the-key-idea-for-n-3.json").toPath(), folder.resolve("4-good.json"));
+        java.nio.file.Files.copy(new File(LESSON, "03-the-key-idea-for-n-3.json").toPath(), folder.resolve("4-good.json"));
         OpenerTest fresh = new OpenerTest();
         Opener opener = new Opener(new File("target/none"), new File("target/none"), fresh.views);
         Presenter presenter = new Presenter(Offscreen.FONTS);

@@ -17,7 +17,7 @@ import org.junit.jupiter.api.Test;
  */
 class OtherSchemesPageTest {
 
-    private static final File PAGE = new File("data/lesson/14-other-schemes.json");
+    private static final File PAGE = new File("data/lesson/13-other-schemes.json");
 
     @Test
     void theCaptionNamesEveryCurveByItsLegendLabel() throws Exception {
