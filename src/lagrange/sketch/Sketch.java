@@ -78,14 +78,15 @@ public class Sketch extends PApplet {
     @Override
     public void settings() {
         arguments = Arguments.parse(args == null ? List.of() : List.of(args));
+        String renderer = ResizeSafeJava2D.class.getName(); // Java2D, whose window survives fast resizes
         if (arguments.present()) {
             if (arguments.display() > 0) {
-                fullScreen(arguments.display());
+                fullScreen(renderer, arguments.display());
             } else {
-                fullScreen();
+                fullScreen(renderer);
             }
         } else {
-            size(arguments.width(), arguments.height());
+            size(arguments.width(), arguments.height(), renderer);
         }
         smooth(4);
     }
@@ -247,7 +248,7 @@ public class Sketch extends PApplet {
         } else if (key == 'p' || key == 'P') {
             snapRequested = true;
         } else if (key == 'w' || key == 'W') {
-            notice = new Notice(ProjectPage.write(sketchFile("")).message(), millis());
+            notice = new Notice(ProjectPage.write(sketchFile(""), System.out).message(), millis()); // and on the console
         } else if (key == 'o' || key == 'O') {
             show(opener.next());
         } else if (key != CODED) {

@@ -36,8 +36,8 @@ public final class PageEntries {
 
     /** The whole page for this author, with no face, snapshot, source or explanation. */
     public static String pageOf(String title, String name, String email, String problem) {
-        return PageHtml.html(new PageHtml.Content(new PageAuthor(title, name, email, problem), null, "", List.of(), 0,
-                false, null, false, java.util.Map.of()));
+        return PageHtml.html(new PageHtml.Content(new PageAuthor(title, name, email, problem), null, "", List.of(),
+                List.of(), 0, false, false, null, false, java.util.Map.of()));
     }
 
     /** The page's defaults, which an author.json that gives none leaves: title, name. */
