@@ -10,14 +10,17 @@ import java.util.zip.ZipFile;
 /**
  * Fails (exit 1) when the README's claims about the jar no longer hold: its size in MB (the jar's
  * bytes / 10^6, to one decimal, as the README rounds it), and what it holds, only the sketch,
- * its sources, Processing's core, data/ and the browser's applet/ (no ANTLR, Kotlin, JOGL,
- * gluegen or OpenGL classes).
+ * its sources, Processing's core, commonmark-java, data/ and the browser's applet/ (no ANTLR,
+ * Kotlin, JOGL, gluegen or OpenGL classes).
  * Usage: java .ci/JarFigures.java README.md target/lagrange-neville.jar
  */
 public class JarFigures {
-    /** The jar's top folders the README names: the sketch, Processing's core (and its icons and fonts), source/, data/, applet/. */
-    private static final Set<String> HELD = Set.of("lagrange", "processing", "icon", "font", "source", "data", "applet",
-            "META-INF");
+    /**
+     * The jar's folders the README names: the sketch, Processing's core (and its icons and fonts),
+     * commonmark-java (the explanation's Markdown), source/, data/, applet/ and the manifest.
+     */
+    private static final List<String> HELD = List.of("lagrange/", "processing/", "icon/", "font/", "org/commonmark/",
+            "source/", "data/", "applet/", "META-INF/");
     private static final List<String> LEFT_OUT = List.of("antlr/", "kotlin/", "com/jogamp/", "jogamp/", "processing/opengl/");
 
     public static void main(String[] args) throws Exception {
@@ -40,11 +43,14 @@ public class JarFigures {
                         fail("the jar holds " + entry.getName() + ", which the README says is left out");
                     }
                 }
-                int slash = entry.getName().indexOf('/');
-                tops.add(slash < 0 ? entry.getName() : entry.getName().substring(0, slash));
+                String name = entry.getName();
+                // held: inside a named folder, or a folder on the way to one (org/ above org/commonmark/)
+                if (HELD.stream().noneMatch(held -> name.startsWith(held) || held.startsWith(name))) {
+                    int slash = name.indexOf('/');
+                    tops.add(slash < 0 ? name : name.substring(0, slash + 1));
+                }
             });
         }
-        tops.removeAll(HELD);
         if (!tops.isEmpty()) {
             fail("the jar holds " + tops + " beside what the README names: say it there, or leave it out");
         }

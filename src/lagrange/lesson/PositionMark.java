@@ -27,12 +27,15 @@ public final class PositionMark {
 
     /** {@code reveal} with every position mark put in, computed from the keyframes in {@code page}, a file's plain tree. */
     public static String fill(String reveal, Object page) {
+        // copied by hand: the browser's class library (TeaVM) has no Matcher.appendReplacement on a StringBuilder
         Matcher marks = MARK.matcher(reveal);
         StringBuilder filled = new StringBuilder();
+        int copied = 0;
         while (marks.find()) {
-            marks.appendReplacement(filled, Matcher.quoteReplacement(at(marks.group(1), page)));
+            filled.append(reveal, copied, marks.start()).append(at(marks.group(1), page));
+            copied = marks.end();
         }
-        return marks.appendTail(filled).toString();
+        return filled.append(reveal, copied, reveal.length()).toString();
     }
 
     /** The weights and the position at {@code time}, written as the mark wrote it, or why there is none. */
