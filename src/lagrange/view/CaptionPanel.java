@@ -5,7 +5,8 @@ import lagrange.draw.Canvas;
 
 /**
  * A lesson page's caption in the column: its title, what to see and what to try, and its answer
- * once revealed (or the key that reveals it).
+ * once revealed (or the key that reveals it). While an answer made of the Lagrange weights
+ * waits, the column's other panels keep their weights back ({@link Panel#withholdsWeights}).
  */
 final class CaptionPanel implements Panel {
 
@@ -19,14 +20,21 @@ final class CaptionPanel implements Panel {
     private final String caption;
     private final String reveal;
     private final boolean revealed;
+    private final boolean weightsWait;
     private final Fonts fonts;
 
-    CaptionPanel(String title, String caption, String reveal, boolean revealed, Fonts fonts) {
+    CaptionPanel(String title, String caption, String reveal, boolean revealed, boolean weightsWait, Fonts fonts) {
         this.title = title;
         this.caption = caption;
         this.reveal = reveal;
         this.revealed = revealed;
+        this.weightsWait = weightsWait;
         this.fonts = fonts;
+    }
+
+    @Override
+    public boolean withholdsWeights() {
+        return weightsWait;
     }
 
     private List<String> lines(Canvas g, String text, float width) {

@@ -42,7 +42,10 @@ public final class Frame {
     /** The panels of the column, top to bottom. */
     List<Panel> panels(Canvas g, Content content, boolean wide) {
         List<Panel> panels = new ArrayList<>(content.lesson());
-        panels.addAll(content.view().panels(wide));
+        boolean answerWaits = content.lesson().stream().anyMatch(Panel::withholdsWeights);
+        for (Panel panel : content.view().panels(wide)) {
+            panels.add(answerWaits ? panel.withoutWeights() : panel);
+        }
         if (wide && !stageMessage(g, content)) {
             panels.add(new MessagePanel(content.messages(), fonts.text));
         }

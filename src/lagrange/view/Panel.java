@@ -14,4 +14,18 @@ public interface Panel {
 
     /** Draws the panel with its top left corner at (left, top), {@code width} wide. */
     void draw(Canvas g, float left, float top, float width);
+
+    /**
+     * Whether this panel waits for ENTER to show Lagrange weights as its answer (a lesson page's
+     * caption on practice 3 and 4): until then the column's other panels keep theirs back
+     * ({@link #withoutWeights}), or the pyramid would give the answer away.
+     */
+    default boolean withholdsWeights() {
+        return false;
+    }
+
+    /** This panel with any Lagrange weights it shows kept back, as long as a page's answer waits. */
+    default Panel withoutWeights() {
+        return this;
+    }
 }

@@ -27,8 +27,12 @@ public final class Presenter {
     static final int PAGE_UP = 33;
     static final int PAGE_DOWN = 34;
 
-    /** The keys the header names while a lesson is on. */
+    /** The keys the header names on a page with an answer. */
     static final String KEYS = "n / b: next / back   ENTER: answer   l: leave";
+    /** The keys the header names on a page with none: ENTER would do nothing there. */
+    static final String KEYS_WITHOUT_ANSWER = "n / b: next / back   l: leave";
+    /** What ENTER shows on a page with no answer, so that a key that does nothing still says so. */
+    static final String NOTHING_TO_REVEAL = "This page has no answer to reveal: n goes on to the next page.";
 
     private final Fonts fonts;
     private Lesson lesson;
@@ -103,16 +107,22 @@ public final class Presenter {
      * heading, beside or below the stage, so that the keys always have room beside the picture.
      */
     public String line() {
-        return "page " + lesson.page() + " of " + lesson.pages() + "    " + KEYS;
+        return "page " + lesson.page() + " of " + lesson.pages() + "    "
+                + (notes.reveal().isEmpty() ? KEYS_WITHOUT_ANSWER : KEYS);
     }
 
-    /** The caption's panel, with the answer when revealed, computed from what {@code mode} shows now. */
+    /**
+     * The caption's panel, with the answer when revealed, computed from what {@code mode} shows
+     * now; on a page with no answer, ENTER's toggle shows that there is none.
+     */
     public Panel panel(Mode mode) {
-        String reveal = notes.reveal().isEmpty() ? ""
+        boolean answered = !notes.reveal().isEmpty();
+        String reveal = !answered ? (lesson.revealed() ? NOTHING_TO_REVEAL : "")
                 : lesson.revealed() ? answer(notes.reveal(), mode) : "ENTER shows the answer";
+        boolean weightsWait = answered && !lesson.revealed() && notes.reveal().contains(PageNotes.WEIGHTS);
         return new CaptionPanel("Page " + lesson.page() + " of " + lesson.pages()
-                + (notes.title().isEmpty() ? "" : ": " + notes.title()), notes.caption(), reveal, lesson.revealed(),
-                fonts);
+                + (notes.title().isEmpty() ? "" : ": " + notes.title()), notes.caption(), reveal,
+                answered && lesson.revealed(), weightsWait, fonts);
     }
 
     /** The reveal with what the drawing computes put in for its marks. */

@@ -82,7 +82,7 @@ class LessonPagesTest {
             Opener.Opened good = presenter.step(1, opener);
             assertEquals(0, good.view(), "the lesson goes on");
             assertEquals("", good.message());
-            assertEquals("page 4 of 4    " + Presenter.KEYS, presenter.line());
+            assertEquals("page 4 of 4    " + Presenter.KEYS_WITHOUT_ANSWER, presenter.line(), "a page with no answer names no ENTER");
             assertEquals("The key idea for n = 3", presenter.title());
             assertEquals(-1, presenter.step(1, opener).view(), "past the last page: nothing opens");
             return null;
@@ -103,7 +103,8 @@ class LessonPagesTest {
         for (Opener.Opened opened = presenter.start(Lesson.pagesIn(LESSON), "lesson", opener); opened.view() >= 0;
                 opened = presenter.step(1, opener)) {
             assertTrue(g.textWidth(presenter.line()) <= room, g.textWidth(presenter.line()) + ": " + presenter.line());
-            assertTrue(presenter.line().endsWith(Presenter.KEYS), presenter.line());
+            assertTrue(presenter.line().endsWith(Presenter.KEYS) || presenter.line().endsWith(Presenter.KEYS_WITHOUT_ANSWER),
+                    presenter.line());
             pages++;
         }
         g.endDraw();

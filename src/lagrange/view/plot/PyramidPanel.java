@@ -37,6 +37,8 @@ public final class PyramidPanel implements Panel {
     private final int mostRows;
     /** Where the still part is kept between frames (the same for every frame's panel), or null. */
     private final StillLayer still;
+    /** False while a lesson page's answer is these weights and waits for ENTER. */
+    private final boolean weightsShown;
     /** The width {@link #lines} was measured for. */
     private float linesWidth = Float.NaN;
     private int lines;
@@ -55,11 +57,23 @@ public final class PyramidPanel implements Panel {
      * frame to frame: a translucent rounded cell costs Java2D more than its text.
      */
     PyramidPanel(ProbeValues values, int level, int methodColour, int mostRows, StillLayer still) {
+        this(values, level, methodColour, mostRows, still, true);
+    }
+
+    private PyramidPanel(ProbeValues values, int level, int methodColour, int mostRows, StillLayer still,
+            boolean weightsShown) {
         this.values = values;
         this.level = level;
         this.methodColour = methodColour;
         this.mostRows = mostRows;
         this.still = still;
+        this.weightsShown = weightsShown;
+    }
+
+    /** The same pyramid, its row of weights saying that ENTER shows them: its height stays, so nothing moves on ENTER. */
+    @Override
+    public Panel withoutWeights() {
+        return new PyramidPanel(values, level, methodColour, mostRows, still, false);
     }
 
     /** The lowest row shown: rows lowest..lowest+rows-1 hold the chosen level and the one below. */
@@ -73,8 +87,7 @@ public final class PyramidPanel implements Panel {
 
     /**
      * Lines an entry takes in a column this wide: one ("P012 229.6 s 1.532") where every entry
-     * fits its slot so, else two ("P012 229.6" over "s 1.532"), else three (name, value, s), as
-     * in a pyramid of ten points.
+     * fits so, else two ("P012 229.6" over "s 1.532"), else three (name, value, s).
      */
     private int cellLines(Canvas g, float width) {
         if (width == linesWidth) {
@@ -142,6 +155,12 @@ public final class PyramidPanel implements Panel {
         float slot = (width - 2 * MARGIN) / n;
         float weightsTop = top + MARGIN + 2 * LINE + rows() * rowHeight(lines);
         g.textAlign(Canvas.CENTER, Canvas.TOP);
+        if (!weightsShown) {
+            g.fill(BELOW_TEXT);
+            g.text(TextFit.shorten(g, "the weights w0 ... w" + (n - 1) + ": the page's answer, ENTER shows them",
+                    width - 2 * MARGIN), left + width / 2, weightsTop + LINE / 2);
+            return;
+        }
         g.fill(0);
         for (int i = 0; i < n; i++) {
             float x = left + MARGIN + slot * (i + 0.5f);
