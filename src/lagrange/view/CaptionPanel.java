@@ -54,6 +54,22 @@ final class CaptionPanel implements Panel {
         return MARGIN + lines * LINE + (reveal.isEmpty() ? 0 : LINE / 2) + MARGIN;
     }
 
+    /** Each line's descent ends above the next baseline's ascent: whole lines are a count of {@link #LINE}s. */
+    @Override
+    public float wholeLinesIn(Canvas g, float width, float room) {
+        int above = titleLines(g, width).size() + lines(g, caption, width).size();
+        int all = above + lines(g, reveal, width).size();
+        float shown = 0;
+        for (int line = 1; line <= all; line++) {
+            float bottom = MARGIN + line * LINE + (line > above ? LINE / 2 : 0);
+            if (bottom > room) {
+                break;
+            }
+            shown = bottom;
+        }
+        return shown;
+    }
+
     @Override
     public void draw(Canvas g, float left, float top, float width) {
         g.textAlign(Canvas.LEFT, Canvas.BASELINE);

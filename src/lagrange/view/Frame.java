@@ -147,6 +147,6 @@ public final class Frame {
         }
         g.noClip();
         g.popMatrix();
-        Column.draw(g, layout, panels(g, content, layout.wide()));
+        Column.draw(g, layout, panels(g, content, layout.wide()), fonts.text);
     }
 }

@@ -16,6 +16,15 @@ public interface Panel {
     void draw(Canvas g, float left, float top, float width);
 
     /**
+     * How much of the panel, from its top, shows only whole lines of text in {@code room} units
+     * of a column {@code width} wide, for a column too short for it: 0 where the panel shows
+     * whole or not at all (a table, a legend), which is the default.
+     */
+    default float wholeLinesIn(Canvas g, float width, float room) {
+        return 0;
+    }
+
+    /**
      * Whether this panel waits for ENTER to show Lagrange weights as its answer (a lesson page's
      * caption on practice 3 and 4): until then the column's other panels keep theirs back
      * ({@link #withoutWeights}), or the pyramid would give the answer away.

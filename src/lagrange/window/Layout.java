@@ -32,13 +32,16 @@ public record Layout(int width, int height, boolean wide, double stageX, double 
     static final double STAGE_SHARE = 0.6;
     /** A column beside the stage is at most this many units wide; wider windows centre the two. */
     static final double WIDEST_COLUMN = 600;
-    /** A band below the stage takes at most this share of a square window's height. */
-    static final double BAND_SHARE = 0.4;
+    /**
+     * A band shrinks the stage to no less than this share of its side: the stage's body text,
+     * 14 units, stays at 11 pixels or more in the default 600 x 600 window (issue 27, item 2).
+     */
+    public static final double SMALLEST_STAGE = 11.0 / 14;
 
     /**
      * The layout of a window {@code width} x {@code height}. In a square window (narrower than
      * {@link #WIDE} times its height) the band below the stage is {@code band} column units
-     * high (at most {@link #BAND_SHARE} of the window), and none when {@code band} is 0; the band
+     * high (at most what leaves the stage {@link #SMALLEST_STAGE} of its side), and none when {@code band} is 0; the band
      * and the stage are then scaled as the stage alone would be, so that text in the band is as
      * large as in a window with no band.
      *
@@ -70,7 +73,7 @@ public record Layout(int width, int height, boolean wide, double stageX, double 
 
     private static Layout square(int width, int height, double band) {
         double scale = Math.min(width, height) / (double) STAGE;
-        double bandPixels = Math.min(band * scale, BAND_SHARE * height);
+        double bandPixels = Math.max(0, Math.min(band * scale, height - SMALLEST_STAGE * Math.min(width, height)));
         double side = Math.min(width, height - bandPixels);
         double top = (height - side - bandPixels) / 2;
         return new Layout(width, height, false, (width - side) / 2, top, side / STAGE, (width - STAGE * scale) / 2, top + side,

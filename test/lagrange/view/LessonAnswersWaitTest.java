@@ -39,15 +39,15 @@ class LessonAnswersWaitTest {
             if (firstWeight == null) {
                 continue;
             }
-            for (int[] size : new int[][] {{600, 600}, {1920, 1080}}) {
-                List<String> before = drawnTexts(opened.view(), size[0], size[1]);
-                assertFalse(before.contains(firstWeight), presenter.title() + " before ENTER: " + before);
-                assertTrue(before.stream().anyMatch(t -> t.contains("ENTER shows them")), "the row says how to see them: " + before);
-                presenter.toggleReveal();
-                List<String> after = drawnTexts(opened.view(), size[0], size[1]);
-                assertTrue(after.contains(firstWeight), presenter.title() + " after ENTER: " + after);
-                presenter.toggleReveal();
-            }
+            List<String> small = drawnTexts(opened.view(), 600, 600);
+            assertFalse(small.contains(firstWeight), presenter.title() + " before ENTER, 600 x 600: " + small);
+            // beside the drawing the pyramid has room: its row of weights says how to see them, then shows them
+            List<String> before = drawnTexts(opened.view(), 1920, 1080);
+            assertFalse(before.contains(firstWeight), presenter.title() + " before ENTER: " + before);
+            assertTrue(before.stream().anyMatch(t -> t.contains("ENTER shows them")), "the row says how to see them: " + before);
+            presenter.toggleReveal();
+            List<String> after = drawnTexts(opened.view(), 1920, 1080);
+            assertTrue(after.contains(firstWeight), presenter.title() + " after ENTER: " + after);
             checked++;
         }
         assertEquals(2, checked, "practice 3 and 4");

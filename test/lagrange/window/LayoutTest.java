@@ -68,10 +68,14 @@ class LayoutTest {
     }
 
     @Test
-    void aTallBandIsCutAtTwoFifthsOfTheWindow() {
+    void aTallBandIsCutWhereTheStagesBodyTextWouldFallBelowElevenPixels() {
         Layout layout = Layout.of(600, 600, 1000);
-        assertEquals(240, layout.columnHeight(), 1e-12);
-        assertEquals(360.0 / 600, layout.scale(), 1e-15);
+        // 600 * 11/14 = 471.43 pixels of stage: 14-unit text at 11 pixels; the band gets the rest
+        assertEquals(600 - 600 * 11.0 / 14, layout.columnHeight(), 1e-9);
+        assertEquals(11.0 / 14, layout.scale(), 1e-15);
+        assertEquals(11, 14 * layout.scale(), 1e-12);
+        Layout tall = Layout.of(600, 900, 1000);
+        assertEquals(900 - 600 * 11.0 / 14, tall.columnHeight(), 1e-9, "a taller window gives the band its height");
     }
 
     @Test

@@ -83,6 +83,24 @@ final class ExplanationPanel implements Panel {
         return MARGIN + TITLE_LINE + codeHeight() + LINE * wrapped(g, width).size() + MARGIN;
     }
 
+    /** Lines are drawn from their tops, each face's line taller than its glyphs: whole lines end at their line's bottom. */
+    @Override
+    public float wholeLinesIn(Canvas g, float width, float room) {
+        float bottom = MARGIN + TITLE_LINE;
+        if (bottom > room) {
+            return 0;
+        }
+        for (int i = 0; i < code.size(); i++) {
+            if (bottom + CODE_LINE > room) {
+                return bottom;
+            }
+            bottom += CODE_LINE;
+        }
+        bottom += code.isEmpty() ? 0 : CODE_LINE / 2;
+        int fit = (int) Math.max(0, Math.floor((room - bottom) / LINE));
+        return bottom + LINE * Math.min(fit, wrapped(g, width).size());
+    }
+
     private float codeHeight() {
         return code.isEmpty() ? 0 : CODE_LINE * (code.size() + 0.5f);
     }
