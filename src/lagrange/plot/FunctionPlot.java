@@ -117,31 +117,7 @@ public final class FunctionPlot implements Mode {
 
     @Override
     public void key(char key, double mouseX, double mouseY) {
-        notice = "";
-        if (key >= '0' && key <= '9') {
-            select(key - '0');
-        } else if (key == 'r' || key == 'R' || key == 'i' || key == 'I') {
-            // Shift and Caps Lock give the upper case, which means nothing else here
-            method = Character.toLowerCase(key) == 'r' ? Method.RECURSIVE : Method.ITERATIVE;
-            curve.edited();
-        } else if (key == 'v') {
-            pyramid.toggle();
-        } else if (key == 't' || key == 'T') {
-            if (pyramid.isShown()) {
-                pyramid.toggleHold();
-            } else {
-                notice = "t holds the probe t* of Neville's pyramid: press v to show it";
-            }
-        } else if (key == 'e' || key == 'E') {
-            notice = explanations.next();
-        } else if (key == ',') {
-            if (constraints.n() == 1) {
-                notice = "at least one point: through one point the polynomial is a constant";
-            }
-            use(constraints.n() - 1);
-        } else if (key == '.') {
-            more(mouseX, mouseY);
-        }
+        notice = PlotKeys.type(this, key, mouseX, mouseY);
     }
 
     @Override
@@ -155,16 +131,23 @@ public final class FunctionPlot implements Mode {
         pyramid.hover(x);
     }
 
-    private void select(int digit) {
-        if (digit < constraints.n()) {
-            selected = digit;
-            grab.end(); // the drag goes on moving nothing, not the point just selected
-        } else {
-            notice = "no point " + digit + ": they are numbered 0 to " + (constraints.n() - 1);
+    /** Selects constraint {@code digit} ('0'-'9'); a problem, or "". */
+    String select(int digit) {
+        if (digit >= constraints.n()) {
+            return "no point " + digit + ": they are numbered 0 to " + (constraints.n() - 1);
         }
+        selected = digit;
+        grab.end(); // the drag goes on moving nothing, not the point just selected
+        return "";
     }
 
-    private void use(int wanted) {
+    void use(Method method) {
+        this.method = method;
+        curve.edited();
+    }
+
+    /** The polynomial through the first {@code wanted} constraints (',' and '.'). */
+    void use(int wanted) {
         constraints.use(wanted);
         if (selected >= constraints.n()) {
             selected = -1;
@@ -173,18 +156,19 @@ public final class FunctionPlot implements Mode {
         curve.edited();
     }
 
-    /** '.' shows the next hidden point, or when all are in use appends one at the mouse. */
-    private void more(double x, double y) {
+    /** '.' shows the next hidden point, or when all are in use appends one at the mouse; a problem, or "". */
+    String more(double x, double y) {
         if (constraints.n() < constraints.count()) {
             use(constraints.n() + 1);
-            return;
+            return "";
         }
-        notice = constraints.append(x, y);
-        if (notice.isEmpty()) {
+        String refused = constraints.append(x, y);
+        if (refused.isEmpty()) {
             selected = constraints.count() - 1;
             grab.end();
             curve.edited();
         }
+        return refused;
     }
 
     /**

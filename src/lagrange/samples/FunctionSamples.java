@@ -95,58 +95,16 @@ public final class FunctionSamples implements Mode {
 
     @Override
     public void key(char key, double mouseX, double mouseY) {
-        notice = "";
-        switch (key) {
-            case 'f', 'F' -> resampled(function.next(), nodeSet, n);
-            case 'c', 'C' -> resampled(function, nodeSet.other(), n);
-            case ',' -> fewer();
-            case '.' -> more();
-            case 'r', 'R' -> recursive();
-            case 'i', 'I' -> {
-                method = Method.ITERATIVE;
-                polynomial = null;
-            }
-            default -> {
-            }
-        }
+        notice = SamplesKeys.type(this, key);
     }
 
-    private void fewer() {
-        if (n == MIN_NODES) {
-            notice = "at least " + MIN_NODES + " nodes: through fewer the polynomial is a constant";
-        } else {
-            resampled(function, nodeSet, n - 1);
-        }
-    }
-
-    private void more() {
-        if (n == MAX_NODES) {
-            notice = "at most " + MAX_NODES + " nodes here";
-            return;
-        }
-        resampled(function, nodeSet, n + 1);
-        if (method == Method.RECURSIVE && n > MAX_RECURSIVE_NODES) {
-            method = Method.ITERATIVE;
-            notice = recursionLimit() + ": iterative now";
-        }
-    }
-
-    private void recursive() {
-        if (n > MAX_RECURSIVE_NODES) {
-            notice = recursionLimit() + ": staying iterative";
-        } else {
-            method = Method.RECURSIVE;
-            polynomial = null;
-        }
-    }
-
-    private String recursionLimit() {
-        return "the recursion makes 2^" + n + " - 1 calls a sample for " + n + " nodes; it draws at most "
-                + MAX_RECURSIVE_NODES;
+    void use(Method method) {
+        this.method = method;
+        polynomial = null;
     }
 
     /** New samples: the offsets go with the old ones, and so does a drag. */
-    private void resampled(SampledFunction f, NodeSet set, int count) {
+    void resampled(SampledFunction f, NodeSet set, int count) {
         boolean moved = set != nodeSet || count != n;
         function = f;
         nodeSet = set;

@@ -1,18 +1,18 @@
 package lagrange.view;
 
-import lagrange.mode.Decimals;
-import lagrange.files.Json;
 import java.io.File;
 import java.util.List;
 import lagrange.animation.AnimationModel;
+import lagrange.files.Json;
+import lagrange.files.JsonObject;
 import lagrange.files.ReadProblem;
 import lagrange.lesson.CommonDenominator;
 import lagrange.lesson.Lesson;
 import lagrange.lesson.PageNotes;
+import lagrange.mode.Decimals;
 import lagrange.mode.Mode;
 import lagrange.plot.FunctionPlot;
 import lagrange.plot.ProbeValues;
-import lagrange.files.JsonObject;
 
 /**
  * A lesson on the window: which page is on, its notes, and what stepping does. Each step opens
@@ -20,12 +20,6 @@ import lagrange.files.JsonObject;
  * cannot be read is said by name and stepped over by the next key, so the lesson goes on.
  */
 public final class Presenter {
-
-    /** The key Processing gives for a key with no character (its keyCode says which). */
-    public static final char CODED = '\uffff';
-    /** The key codes of PAGE UP and PAGE DOWN, in Java's and in the browser's numbering alike. */
-    static final int PAGE_UP = 33;
-    static final int PAGE_DOWN = 34;
 
     /** The keys the header names while a lesson is on. */
     static final String KEYS = "n / b: next / back   ENTER: answer   l: leave";
@@ -43,8 +37,8 @@ public final class Presenter {
      * PAGE UP and b, 0 for any other key.
      */
     public static int direction(char key, int keyCode) {
-        if (key == CODED) {
-            return keyCode == PAGE_DOWN ? 1 : keyCode == PAGE_UP ? -1 : 0;
+        if (key == Key.CODED) {
+            return keyCode == Key.PAGE_DOWN ? 1 : keyCode == Key.PAGE_UP ? -1 : 0;
         }
         return key == 'n' || key == 'N' ? 1 : key == 'b' || key == 'B' ? -1 : 0;
     }

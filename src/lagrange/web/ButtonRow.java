@@ -1,6 +1,7 @@
 package lagrange.web;
 
 import java.util.List;
+import lagrange.view.Key;
 import org.teavm.jso.JSBody;
 import org.teavm.jso.JSFunctor;
 import org.teavm.jso.JSObject;

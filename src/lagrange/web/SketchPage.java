@@ -7,6 +7,8 @@ import java.io.OutputStream;
 import java.util.Base64;
 import lagrange.files.ReadProblem;
 import lagrange.files.StateLink;
+import lagrange.view.Key;
+import lagrange.view.Session;
 import lagrange.window.Layout;
 import org.teavm.jso.browser.Performance;
 import org.teavm.jso.browser.Window;
@@ -27,6 +29,7 @@ final class SketchPage {
 
     private final Surface surface;
     private final WebSketch sketch;
+    private final Session session;
     private final Spoken spoken = new Spoken();
     private final ButtonRow buttons;
     private final double startedAt = Performance.now();
@@ -39,6 +42,7 @@ final class SketchPage {
     SketchPage(Surface surface) {
         this.surface = surface;
         this.sketch = new WebSketch(Page.WORKING);
+        this.session = sketch.session();
         this.buttons = new ButtonRow(index -> key(buttons().key(index)));
     }
 
@@ -47,11 +51,11 @@ final class SketchPage {
     }
 
     void start() {
-        spoken.title(sketch.title());
+        spoken.title(session.title());
         PageFiles.listen(PageFiles.MOST_READ, this::given);
         openLink(PageFiles.hash());
         PageFiles.onHashChange(this::openLink);
-        buttons.update(sketch.modeIndex(), sketch.inLesson());
+        buttons.update(session.modeIndex(), session.inLesson());
         surface.fit(ButtonRow.height());
         listen();
         Window.requestAnimationFrame(this::frame);
@@ -70,21 +74,21 @@ final class SketchPage {
             pressedPointer = pointer.getPointerId();
             Browser.capturePointer(surface.element, pressedPointer);
             Browser.focus(surface.element);
-            sketch.press(pointer.getClientX(), pointer.getClientY());
+            session.press(pointer.getClientX(), pointer.getClientY());
         });
         surface.element.addEventListener("pointermove", (EventListener<Pointer>) pointer -> {
             if (pointer.getPointerId() == pressedPointer) {
-                sketch.drag(pointer.getClientX(), pointer.getClientY());
+                session.drag(pointer.getClientX(), pointer.getClientY());
             } else if (pressedPointer < 0 && "mouse".equals(pointer.getPointerType())) {
-                sketch.move(pointer.getClientX(), pointer.getClientY());
+                session.move(pointer.getClientX(), pointer.getClientY());
             }
         });
         EventListener<Pointer> release = pointer -> {
             if (pointer.getPointerId() == pressedPointer) {
                 pressedPointer = -1;
-                sketch.release();
+                session.release();
                 if (!"mouse".equals(pointer.getPointerType()) && buttons.show()) {
-                    buttons.update(sketch.modeIndex(), sketch.inLesson()); // a finger needs the keys' buttons
+                    buttons.update(session.modeIndex(), session.inLesson()); // a finger needs the keys' buttons
                 }
             }
         };
@@ -113,11 +117,11 @@ final class SketchPage {
     }
 
     private void copyLink() {
-        String link = PageFiles.address() + "#" + StateLink.encode(sketch.snapshot().toString());
+        String link = PageFiles.address() + "#" + StateLink.encode(session.snapshot().toString());
         Browser.noteText("link", link);
         // in the address bar too, without opening it again: bookmarked or copied from there, it is the same link
         Browser.replaceHash(link.substring(link.indexOf('#')));
-        PageFiles.copy(link, done -> sketch.notice(done
+        PageFiles.copy(link, done -> session.notice(done
                 ? "copied the link to this state (" + link.length() + " characters): paste it to share what you see"
                 : "the browser let no link be copied: it is in the address bar", millis()));
     }
@@ -137,10 +141,10 @@ final class SketchPage {
         try (OutputStream out = new FileOutputStream(file)) {
             out.write(Base64.getDecoder().decode(base64));
         } catch (IOException | IllegalArgumentException unwritten) {
-            sketch.say("cannot open " + name + ": it could not be read in the page; nothing changed");
+            session.say("cannot open " + name + ": it could not be read in the page; nothing changed");
             return;
         }
-        sketch.open(new File(file.getName()));
+        session.open(new File(file.getName()));
     }
 
     /** Opens the state a link holds after '#' (none when empty); a bad link is refused in the usual words. */
@@ -161,11 +165,11 @@ final class SketchPage {
             try (OutputStream out = new FileOutputStream(new File(Page.WORKING, LINK_NAME))) {
                 out.write(json.getBytes(java.nio.charset.StandardCharsets.UTF_8));
             }
-            sketch.open(new File(LINK_NAME));
+            session.open(new File(LINK_NAME));
         } catch (ReadProblem problem) {
-            sketch.say("cannot open " + LINK_NAME + ": " + problem.getMessage() + "; nothing changed");
+            session.say("cannot open " + LINK_NAME + ": " + problem.getMessage() + "; nothing changed");
         } catch (IOException unwritten) {
-            sketch.say("cannot open " + LINK_NAME + ": it could not be kept in the page; nothing changed");
+            session.say("cannot open " + LINK_NAME + ": it could not be kept in the page; nothing changed");
         }
     }
 
@@ -189,7 +193,7 @@ final class SketchPage {
         canvas.beginFrame();
         WebSnapshots.Snap snap = sketch.draw(canvas, now, surface.ratio());
         Page.drawn(++frames, Performance.now() - before);
-        Layout layout = sketch.layout(); // for tests: where a stage unit is in the canvas's pixels
+        Layout layout = session.layout(); // for tests: where a stage unit is in the canvas's pixels
         Browser.noteStage(layout.stageX(), layout.stageY(), layout.scale());
         if (snap != null) { // this frame, drawn without the notice, is the picture
             PageFiles.downloadPicture(surface.element, snap.pictureName());
@@ -197,12 +201,12 @@ final class SketchPage {
             PageFiles.download(snap.svgName(), "image/svg+xml", snap.svg());
             Browser.noteText("snapJson", snap.json());
         }
-        spoken.status(sketch.modeName() + ": " + sketch.status().replace('\n', ' '));
-        spoken.message(sketch.messages(now).replace('\n', ' '));
+        spoken.status(session.modeName() + ": " + session.status().replace('\n', ' '));
+        spoken.message(session.messages(now).replace('\n', ' '));
         if (now >= nextLabel) { // a few times a second: a snapshot is more than a frame needs
-            spoken.label(TextAlternative.of(sketch.modeName(), sketch.status(), sketch.snapshot()));
+            spoken.label(TextAlternative.of(session.modeName(), session.status(), session.snapshot()));
             nextLabel = now + LABEL_EVERY_MILLIS;
         }
-        buttons.update(sketch.modeIndex(), sketch.inLesson());
+        buttons.update(session.modeIndex(), session.inLesson());
     }
 }

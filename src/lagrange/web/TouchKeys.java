@@ -2,6 +2,7 @@ package lagrange.web;
 
 import java.util.ArrayList;
 import java.util.List;
+import lagrange.view.Key;
 
 /**
  * The row of buttons a page shows under the drawing for a finger or a pen, which have no

@@ -106,7 +106,7 @@ class FilesBrowserTest {
         Files.writeString(bad, "{\"format\": 1, \"mode\": \"function plot\", \"constraints\": [{\"t\": 10, \"y\": \"high\"}]}");
         String before = page.status();
         try (JvmSketch desktop = new JvmSketch()) {
-            String desktopWords = quietly(() -> desktop.sketch.open(bad.toFile()))
+            String desktopWords = quietly(() -> desktop.sketch.session().open(bad.toFile()))
                     .replace(folder.getFileName() + "/bad.json", "bad.json");
             page.driver.findElement(By.id("picker")).sendKeys(bad.toString());
             page.waitUntil("the refusal", () -> page.message().startsWith("cannot open bad.json"));

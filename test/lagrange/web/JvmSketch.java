@@ -8,6 +8,7 @@ import java.util.Comparator;
 import java.util.stream.Stream;
 import lagrange.files.ReadProblem;
 import lagrange.files.StateLink;
+import lagrange.view.Key;
 
 /**
  * The sketch on the JVM, as the desktop runs its views: a {@link WebSketch} on a fresh folder
@@ -45,12 +46,12 @@ final class JvmSketch implements AutoCloseable {
 
     /** The status line as the page's live region says it. */
     String spokenStatus() {
-        return sketch.modeName() + ": " + sketch.status().replace('\n', ' ');
+        return sketch.session().modeName() + ": " + sketch.session().status().replace('\n', ' ');
     }
 
     /** The snapshot's JSON as a link holds it: compact. */
     String compactJson() {
-        return StateLink.compact(sketch.snapshot().toString());
+        return StateLink.compact(sketch.session().snapshot().toString());
     }
 
     /** The JSON a link of the page holds. */

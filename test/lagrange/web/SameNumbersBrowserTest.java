@@ -70,7 +70,7 @@ class SameNumbersBrowserTest {
 
     private static void assertSame(JvmSketch desktop, String what) {
         assertEquals(desktop.spokenStatus(), page.status(), what + ": the status line");
-        assertEquals(desktop.sketch.messages(0).replace('\n', ' '), page.message(), what + ": the message");
+        assertEquals(desktop.sketch.session().messages(0).replace('\n', ' '), page.message(), what + ": the message");
         page.script("window.lagrange.link = '';");
         page.type(String.valueOf(TouchKeys.LINK));
         page.waitUntil("the link", () -> !((String) page.script("return window.lagrange.link;")).isEmpty());

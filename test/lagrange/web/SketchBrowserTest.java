@@ -1,8 +1,5 @@
 package lagrange.web;
 
-import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
-
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.util.List;
@@ -10,12 +7,15 @@ import java.util.Map;
 import lagrange.Neville;
 import lagrange.files.Json;
 import lagrange.files.ReadProblem;
+import lagrange.view.Key;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.openqa.selenium.Keys;
 import org.openqa.selenium.interactions.Actions;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
  * The sketch in a real browser, driven by a real mouse and keyboard: it starts as the desktop
@@ -50,7 +50,7 @@ class SketchBrowserTest {
         try (JvmSketch desktop = new JvmSketch()) {
             assertEquals(desktop.spokenStatus(), page.status());
             assertEquals("", page.message());
-            assertEquals(desktop.sketch.title(), page.driver.getTitle(), "the author's title");
+            assertEquals(desktop.sketch.session().title(), page.driver.getTitle(), "the author's title");
         }
         String label = page.driver.findElement(org.openqa.selenium.By.id("stage")).getAttribute("aria-label");
         assertTrue(label.startsWith("function plot: method: recursive") && label.contains("5 constraints: (10, 500), (100, 300)"),
@@ -113,7 +113,7 @@ class SketchBrowserTest {
             page.type("b");
             desktop.type("b");
             assertEquals(desktop.spokenStatus(), page.status(), "page 2 again");
-            assertEquals(desktop.sketch.messages(0).replace('\n', ' '), page.message());
+            assertEquals(desktop.sketch.session().messages(0).replace('\n', ' '), page.message());
             page.type("l");
         }
     }

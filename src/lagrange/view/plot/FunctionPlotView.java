@@ -1,7 +1,10 @@
 package lagrange.view.plot;
 
+import java.util.ArrayList;
 import java.util.List;
 import lagrange.Neville.Method;
+import lagrange.draw.Canvas;
+import lagrange.files.JsonObject;
 import lagrange.files.SnapshotReader;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
@@ -13,11 +16,6 @@ import lagrange.view.NumberedDisk;
 import lagrange.view.Panel;
 import lagrange.view.StillLayer;
 import lagrange.view.View;
-import lagrange.window.Layout;
-import lagrange.draw.Canvas;
-import java.util.ArrayList;
-import java.util.List;
-import lagrange.files.JsonObject;
 
 /**
  * Draws Part A: the polynomial, red when recursive and green when iterative, and its constraints;
@@ -28,10 +26,6 @@ public final class FunctionPlotView implements View, StillLayer.Parts {
     public static final int RECURSIVE_COLOUR = 0xFFE00000;
     public static final int ITERATIVE_COLOUR = 0xFF00A000;
     private static final float CURVE_WEIGHT = 2.5f;
-    /** Pixels a left-out sample may stray from the drawn chord: invisible under a stroke. */
-    private static final double TOLERANCE = 0.25;
-    /** The most columns one drawn chord replaces, which bounds the cost of finding it. */
-    private static final int MAX_RUN = 32;
 
     private final FunctionPlot plot;
     private final Fonts fonts;
@@ -71,7 +65,7 @@ public final class FunctionPlotView implements View, StillLayer.Parts {
         int n = plot.n();
         int level = pyramid.level();
         PyramidCurves.Runs still = stillRuns();
-        List<Object> key = new java.util.ArrayList<>(List.of(n, level, held));
+        List<Object> key = new ArrayList<>(List.of(n, level, held));
         // the level below is drawn from level 2 on: level 0's constants are the disks themselves
         for (int i = 0; level >= 2 && i + level - 1 < n; i++) {
             if (still.has(level - 1, i)) {
@@ -116,7 +110,7 @@ public final class FunctionPlotView implements View, StillLayer.Parts {
             g.noFill();
             g.stroke(colour(plot.method()));
             g.strokeWeight(CURVE_WEIGHT);
-            polyline(g, curve);
+            PlotPolyline.draw(g, curve);
         }
         ExplanationOverlay.drawCurves(g, plot);
         if (pyramid.isShown()) {
@@ -141,7 +135,7 @@ public final class FunctionPlotView implements View, StillLayer.Parts {
     /** The explanation's panel ('e'), and Neville's pyramid at t* when it is shown and there is a polynomial: all its rows beside the stage, a few below it. */
     @Override
     public List<Panel> panels(boolean beside) {
-        List<Panel> panels = new java.util.ArrayList<>();
+        List<Panel> panels = new ArrayList<>();
         Panel explanation = ExplanationOverlay.panel(plot, fonts);
         if (explanation != null) {
             panels.add(explanation);
@@ -154,43 +148,6 @@ public final class FunctionPlotView implements View, StillLayer.Parts {
         return panels;
     }
 
-    /**
-     * The samples at columns 0, 1, 2, ... as an open polyline; stroke and weight must be set.
-     * Java2D's cost grows with the vertices it strokes, and most columns of a smooth curve lie
-     * on a straight chord to well within a pixel: a vertex is kept only where the samples left
-     * out would stray more than {@link #TOLERANCE} from the chord drawn instead (the way
-     * {@code Polyline.simplify} thins Part B's curve), found as it is drawn, with nothing allocated.
-     * Each chord is a line of its own with square caps, as {@link CurveStroke} draws Part B's
-     * curves: Java2D fills it as one antialiased parallelogram, faster than it strokes a
-     * polyline, most of all on the steep chords of a polynomial that swings off the plot.
-     */
-    static void polyline(Canvas g, double[] samples) {
-        g.strokeCap(Canvas.PROJECT);
-        int last = samples.length - 1;
-        int anchor = 0;
-        for (int k = 2; k <= last; k++) {
-            if (k - anchor > MAX_RUN || strays(samples, anchor, k, Layout.STAGE)) {
-                g.line(anchor, onCanvas(samples[anchor], Layout.STAGE), k - 1, onCanvas(samples[k - 1], Layout.STAGE));
-                anchor = k - 1;
-            }
-        }
-        g.line(anchor, onCanvas(samples[anchor], Layout.STAGE), last, onCanvas(samples[last], Layout.STAGE));
-        g.strokeCap(Canvas.ROUND);
-    }
-
-    /** Whether a sample strictly between columns a and b lies farther than TOLERANCE from the chord a-b. */
-    private static boolean strays(double[] samples, int a, int b, int height) {
-        double ya = onCanvas(samples[a], height);
-        double slope = (onCanvas(samples[b], height) - ya) / (b - a);
-        double across = Math.sqrt(1 + slope * slope);
-        for (int x = a + 1; x < b; x++) {
-            if (Math.abs(onCanvas(samples[x], height) - ya - slope * (x - a)) > TOLERANCE * across) {
-                return true;
-            }
-        }
-        return false;
-    }
-
     @Override
     public String status() {
         String selected = plot.selected() < 0 ? "none (press a point or 0-9)" : Integer.toString(plot.selected());
@@ -201,15 +158,6 @@ public final class FunctionPlotView implements View, StillLayer.Parts {
     @Override
     public int statusColour() {
         return colour(plot.method());
-    }
-
-    /**
-     * Samples are one column apart, so a sample far above or below the window only decides that
-     * its segment leaves the window within one column: pulling it to a height's distance keeps
-     * the drawing the same and spares Java2D coordinates it rasterises slowly.
-     */
-    static float onCanvas(double y, int height) {
-        return (float) Math.max(-height, Math.min(y, 2.0 * height));
     }
 
     private void drawConstraints(Canvas g) {

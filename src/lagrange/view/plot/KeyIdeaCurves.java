@@ -1,7 +1,7 @@
 package lagrange.view.plot;
 
-import lagrange.plot.KeyIdea;
 import lagrange.draw.Canvas;
+import lagrange.plot.KeyIdea;
 
 /**
  * The key idea's curves in the plot, in the slide's colours: G(t) through P0 and P1 in green,
@@ -28,12 +28,12 @@ final class KeyIdeaCurves {
         g.noFill();
         g.strokeWeight(LINE_WEIGHT);
         g.stroke(G_COLOUR);
-        FunctionPlotView.polyline(g, idea.curveG());
+        PlotPolyline.draw(g, idea.curveG());
         g.stroke(B_COLOUR);
-        FunctionPlotView.polyline(g, idea.curveB());
+        PlotPolyline.draw(g, idea.curveB());
         g.strokeWeight(R_WEIGHT);
         g.stroke(R_COLOUR);
-        FunctionPlotView.polyline(g, idea.curveR());
+        PlotPolyline.draw(g, idea.curveR());
     }
 
     /**
@@ -48,7 +48,7 @@ final class KeyIdeaCurves {
         double[] ys = {idea.g(t), idea.b(t), idea.r(t)};
         for (int k = 0; k < colours.length; k++) {
             g.fill(colours[k]);
-            g.ellipse(x, FunctionPlotView.onCanvas(ys[k], g.height()), DOT, DOT);
+            g.ellipse(x, PlotPolyline.onCanvas(ys[k], g.height()), DOT, DOT);
         }
         String label = idea.fAt(t);
         float[] box = labelBox(g, idea, t, top, bottom);

@@ -1,9 +1,9 @@
 package lagrange.view.plot;
 
+import lagrange.draw.Canvas;
 import lagrange.plot.ProbeValues;
 import lagrange.plot.Pyramid;
 import lagrange.window.Layout;
-import lagrange.draw.Canvas;
 
 /**
  * The pyramid's drawing in the plot itself: the chosen level's intermediate polynomials, thin,
@@ -76,7 +76,7 @@ public final class PyramidCurves {
             g.antialiasing(false);
             for (int i = 0; i + level - 1 < n; i++) {
                 if (runs.has(level - 1, i)) {
-                    FunctionPlotView.polyline(g, pyramid.curve(level - 1, i));
+                    PlotPolyline.draw(g, pyramid.curve(level - 1, i));
                 }
             }
             g.antialiasing(true);
@@ -85,7 +85,7 @@ public final class PyramidCurves {
         for (int i = 0; i + level < n; i++) {
             if (runs.has(level, i)) {
                 g.stroke(shade(i));
-                FunctionPlotView.polyline(g, pyramid.curve(level, i));
+                PlotPolyline.draw(g, pyramid.curve(level, i));
             }
         }
         g.strokeJoin(Canvas.MITER);
@@ -132,6 +132,6 @@ public final class PyramidCurves {
     }
 
     private static void dot(Canvas g, float x, double y, float diameter) {
-        g.ellipse(x, FunctionPlotView.onCanvas(y, Layout.STAGE), diameter, diameter);
+        g.ellipse(x, PlotPolyline.onCanvas(y, Layout.STAGE), diameter, diameter);
     }
 }

@@ -1,5 +1,9 @@
 package lagrange.view.samples;
 
+import java.util.ArrayList;
+import java.util.List;
+import lagrange.draw.Canvas;
+import lagrange.files.JsonObject;
 import lagrange.files.SnapshotReader;
 import lagrange.mode.Mode;
 import lagrange.samples.FunctionSamples;
@@ -10,10 +14,6 @@ import lagrange.view.Fonts;
 import lagrange.view.NumberedDisk;
 import lagrange.view.View;
 import lagrange.view.plot.FunctionPlotView;
-import lagrange.draw.Canvas;
-import java.util.ArrayList;
-import java.util.List;
-import lagrange.files.JsonObject;
 
 /**
  * Draws the function-samples mode: f faint over [-1, 1], the samples as disks, the polynomial
@@ -82,7 +82,7 @@ public final class FunctionSamplesView implements View {
         g.strokeWeight(weight);
     }
 
-    /** Stage ys at the columns left..right, pulled to within a panel's height of the frame (see FunctionPlotView.onCanvas). */
+    /** Stage ys at the columns left..right, pulled to within a panel's height of the frame (see PlotPolyline.onCanvas). */
     private static void curve(Canvas g, SamplesFrame frame, double[] ys) {
         g.beginShape();
         int reach = frame.errorBottom() - frame.top();

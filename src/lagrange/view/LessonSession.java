@@ -1,31 +1,28 @@
-package lagrange.web;
+package lagrange.view;
 
 import java.io.File;
 import java.util.List;
 import java.util.function.Consumer;
 import lagrange.files.DataFiles;
 import lagrange.files.JsonObject;
+import lagrange.lesson.Lesson;
 import lagrange.mode.Mode;
-import lagrange.view.Fonts;
-import lagrange.view.Opener;
-import lagrange.view.Panel;
-import lagrange.view.Presenter;
 import lagrange.window.Arguments;
 
 /**
- * The lecture's lesson in the page, as the desktop's shell runs it: 'l' starts it (data/lesson/,
- * page by page) or leaves it, n / b and PAGE DOWN / UP step it, ENTER shows the page's answer; a
- * page's message only when it says more than the page's own line. What a page shows goes to
- * the sketch through {@code show}, as what opening a file did.
+ * The lesson as every shell runs it: 'l' starts it (the lecture's, data/lesson/ file by file, or
+ * a folder of one's own) or leaves it; n / b and PAGE DOWN / UP step it, ENTER shows the page's
+ * answer; a page's message only when it says more than the page's own line. What a page shows
+ * goes to the session through {@code show}, as what opening a file did.
  */
-final class WebLesson {
+final class LessonSession {
 
     private final Presenter presenter;
     private final Opener opener;
     private final File data;
     private final Consumer<Opener.Opened> show;
 
-    WebLesson(Fonts fonts, Opener opener, File data, Consumer<Opener.Opened> show) {
+    LessonSession(Fonts fonts, Opener opener, File data, Consumer<Opener.Opened> show) {
         this.presenter = new Presenter(fonts);
         this.opener = opener;
         this.data = data;
@@ -36,13 +33,19 @@ final class WebLesson {
         return presenter.isOn();
     }
 
-    /** 'l': the lesson from its first page, or none. */
-    void toggle() {
+    /** Starts the lesson in {@code folder}: the lecture's ({@link Arguments#LECTURE_LESSON}) or another folder. */
+    void start(String folder) {
+        List<File> pages = folder.equals(Arguments.LECTURE_LESSON)
+                ? DataFiles.jsonFiles(data, Arguments.LECTURE_LESSON) : Lesson.pagesIn(new File(folder));
+        showPage(presenter.start(pages, folder, opener));
+    }
+
+    /** 'l': the lesson in {@code folder} from its first page, or none. */
+    void toggle(String folder) {
         if (presenter.isOn()) {
             presenter.leave();
         } else {
-            List<File> pages = DataFiles.jsonFiles(data, Arguments.LECTURE_LESSON);
-            showPage(presenter.start(pages, Arguments.LECTURE_LESSON, opener));
+            start(folder);
         }
     }
 
@@ -57,7 +60,7 @@ final class WebLesson {
             showPage(presenter.step(direction, opener));
             return true;
         }
-        if (typed.key() == Key.ENTER) {
+        if (typed.key() == Key.ENTER || typed.key() == Key.RETURN) {
             presenter.toggleReveal();
             return true;
         }

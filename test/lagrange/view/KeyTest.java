@@ -1,4 +1,4 @@
-package lagrange.web;
+package lagrange.view;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;

@@ -1,10 +1,11 @@
-package lagrange.web;
+package lagrange.view;
 
 /**
- * A key as the desktop's Processing shell gets it: {@code key}, the character typed (or
+ * A key as Processing gives it to the desktop's shell: {@code key}, the character typed (or
  * {@link #CODED} for a key with none), and {@code keyCode}, the key's code (Processing's and
- * AWT's values: 37 to 40 the arrows, 33 and 34 PAGE UP and PAGE DOWN). Made from the browser's
- * {@code KeyboardEvent.key}, so that every key does in the page what it does in the window.
+ * AWT's values: 37 to 40 the arrows, 33 and 34 PAGE UP and PAGE DOWN). The page makes it from
+ * the browser's {@code KeyboardEvent.key}, so that every key does in the page what it does in
+ * the window, where one {@link Session} takes them all.
  *
  * @param key the character, or CODED
  * @param keyCode the key's code
@@ -15,6 +16,8 @@ public record Key(char key, int keyCode) {
     public static final char CODED = 0xFFFF;
     public static final char TAB = '\t';
     public static final char ENTER = '\n';
+    /** What some keyboards' ENTER gives on a desktop (Processing's RETURN). */
+    public static final char RETURN = '\r';
     public static final char BACKSPACE = '\b';
     public static final char DELETE = 127;
     public static final int LEFT = 37;
