@@ -1,5 +1,6 @@
 package lagrange.curve;
 
+import java.util.ArrayList;
 import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
@@ -52,49 +53,16 @@ public final class Curves {
     }
 
     /**
-     * The keys that choose the curves: 'u' the lecture's next t-values, 'j' / 'c' / 'g' show or
-     * hide the J-spline / the Catmull-Rom curve / the global polynomial, '[' / ']' s a quarter down / up (upper case as lower).
-     * Returns what the window should say, or "".
-     */
-    String key(char key) {
-        switch (key) {
-            case 'u', 'U' -> {
-                settings.nextParametrization();
-                forget(Scheme.LECTURE);
-            }
-            case 'j', 'J' -> toggle(Scheme.J_SPLINE);
-            case 'c', 'C' -> toggle(Scheme.CATMULL_ROM);
-            case 'g', 'G' -> {
-                if (!settings.shows(Scheme.GLOBAL) && points.size() > GlobalCurve.MOST_POINTS) {
-                    return GlobalCurve.TOO_MANY;
-                }
-                toggle(Scheme.GLOBAL);
-                globalWasOutside = false;
-            }
-            case '[', ']' -> {
-                if (!settings.stepS(key == ']' ? 1 : -1)) {
-                    return "s stays between " + CurveSettings.format(CurveSettings.MIN_S)
-                            + " and " + CurveSettings.format(CurveSettings.MAX_S);
-                }
-                forget(Scheme.J_SPLINE);
-                if (!settings.shows(Scheme.J_SPLINE)) {
-                    return "s = " + CurveSettings.format(settings.s()) + ": press j to show the J-spline";
-                }
-            }
-            default -> {
-            }
-        }
-        return "";
-    }
-
-    /**
      * Shows or hides {@code scheme}'s curve; one hidden while a point is held stops being
      * compared with its press, so that no faded copy of it stays on the screen.
      */
-    private void toggle(Scheme scheme) {
+    void toggle(Scheme scheme) {
         settings.toggle(scheme);
         if (!settings.shows(scheme)) {
             moved.get(scheme).release();
+        }
+        if (scheme == Scheme.GLOBAL) {
+            globalWasOutside = false;
         }
     }
 
@@ -126,7 +94,8 @@ public final class Curves {
         }
     }
 
-    private void forget(Scheme scheme) {
+    /** {@code scheme}'s curve is out of date, all of it. */
+    void forget(Scheme scheme) {
         computed.remove(scheme);
         movedPoint.remove(scheme);
     }
@@ -179,7 +148,7 @@ public final class Curves {
 
     /** The points without consecutive repeats (compared with ==, as the subdivisions merge them). */
     private static double[][] mergingRepeats(double[][] clicked) {
-        List<double[]> kept = new java.util.ArrayList<>();
+        List<double[]> kept = new ArrayList<>();
         for (double[] p : clicked) {
             double[] last = kept.isEmpty() ? null : kept.get(kept.size() - 1);
             if (last == null || last[0] != p[0] || last[1] != p[1]) {

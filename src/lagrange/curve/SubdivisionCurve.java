@@ -152,7 +152,7 @@ public final class SubdivisionCurve implements Mode {
             }
             case 'r', 's' -> setLevels(levels - 1);
             case 'R', 'S' -> setLevels(levels + 1);
-            default -> notice = curves.key(key);
+            default -> notice = CurveKeys.type(curves, settings, points.size(), key);
         }
     }
 
