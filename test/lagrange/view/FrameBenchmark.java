@@ -1,6 +1,5 @@
 package lagrange.view;
 
-import lagrange.window.Layout;
 import java.util.concurrent.TimeUnit;
 import lagrange.Neville.Method;
 import lagrange.Subdivision;
@@ -8,11 +7,15 @@ import lagrange.animation.AnimationModel;
 import lagrange.animation.KeyframeBlend;
 import lagrange.animation.KeyframeTrack;
 import lagrange.bench.SubdivisionBenchmark;
+import lagrange.draw.Canvas;
+import lagrange.draw.Picture;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.plot.FunctionPlot;
 import lagrange.view.animation.AnimationView;
 import lagrange.view.curve.SubdivisionCurveView;
 import lagrange.view.plot.FunctionPlotView;
+import lagrange.web.ReferenceScene;
+import lagrange.window.Layout;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Fork;
@@ -31,8 +34,10 @@ import processing.core.PApplet;
  * One frame of each mode at its heaviest allowed settings, drawn as Sketch.draw() draws it
  * (the mode advances by a 60th of a second; the {@link Frame}: the stage with the mode's view and
  * the header, the column with its panels) into an offscreen Java2D canvas of the window's size
- * with the window's smooth(4), a drag before each frame so that the curve is computed again. It
- * lives in lagrange.sketch because the views are package-private.
+ * with the window's smooth(4), a drag before each frame so that the curve is computed again; and
+ * the reference frame every mode's is given as a ratio to, which makes figures of machines of
+ * different speeds comparable: the lecture's own Part A as its code draws it ({@link ReferenceScene}),
+ * scaled into the window, a point dragged.
  */
 @State(Scope.Thread)
 @BenchmarkMode(Mode.AverageTime)
@@ -157,6 +162,35 @@ public class FrameBenchmark {
         g.beginDraw();
         Frame.Content content = new Frame.Content(view, index, MODES, "", java.util.List.of());
         frameDrawer.draw(Offscreen.on(g), layouts.computeIfAbsent(view, v -> frameDrawer.layout(Offscreen.on(g), content)), content);
+        g.endDraw();
+        return g;
+    }
+
+    private final ReferenceScene reference = new ReferenceScene();
+    private Picture face;
+    private double referencePressY;
+
+    @Setup
+    public void reference() throws java.io.IOException {
+        face = Picture.of(java.nio.file.Files.readAllBytes(java.nio.file.Path.of("data", "pic.jpg")));
+        referencePressY = reference.y(2);
+        reference.press(reference.t(2), referencePressY);
+    }
+
+    /** The reference frame: the lecture's Part A on the 600 x 600 stage scaled into the window and centred, point 2 dragged. */
+    @Benchmark
+    public PGraphicsJava2D referenceFrame() {
+        dragStep = 1 - dragStep;
+        reference.drag(reference.t(2), referencePressY + 1 + dragStep);
+        Canvas canvas = Offscreen.on(g);
+        float scale = Math.min(g.width, g.height) / (float) ReferenceScene.SIZE;
+        g.beginDraw();
+        canvas.background(255);
+        canvas.pushMatrix();
+        canvas.translate((g.width - scale * ReferenceScene.SIZE) / 2, (g.height - scale * ReferenceScene.SIZE) / 2);
+        canvas.scale(scale);
+        reference.draw(canvas, face);
+        canvas.popMatrix();
         g.endDraw();
         return g;
     }
