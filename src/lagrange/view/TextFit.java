@@ -13,6 +13,8 @@ import lagrange.draw.Canvas;
 public final class TextFit {
 
     static final String ELLIPSIS = "\u2026";
+    /** What a formula's line never ends with: the term after it would open the next line. */
+    private static final String OPERATORS = "+-*/=<>";
 
     private TextFit() {
     }
@@ -55,7 +57,11 @@ public final class TextFit {
         return lines;
     }
 
-    /** How much of the text fits one line: up to its last space that fits, or as many characters as fit. */
+    /**
+     * How much of the text fits one line: up to its last space that fits where a formula may
+     * break (outside every parenthesis, and not after an operator, so that "(t - t0)" and
+     * "G(t) + f(t)" stay readable), else its last space that fits, else as many characters as fit.
+     */
     private static int fittingEnd(Canvas g, String text, float width) {
         if (g.textWidth(text) <= width) {
             return text.length();
@@ -64,7 +70,28 @@ public final class TextFit {
         while (characters < text.length() && g.textWidth(text.substring(0, characters + 1)) <= width) {
             characters++;
         }
+        int between = lastBreakBetweenTerms(text, characters);
+        if (between > 0) {
+            return between;
+        }
         int space = text.lastIndexOf(' ', characters);
         return space > 0 ? space : characters;
+    }
+
+    /** The last space at or before {@code end} outside every parenthesis and after no operator, or -1. */
+    static int lastBreakBetweenTerms(String text, int end) {
+        int depth = 0;
+        int last = -1;
+        for (int i = 0; i <= Math.min(end, text.length() - 1); i++) {
+            char c = text.charAt(i);
+            if (c == '(' || c == '[') {
+                depth++;
+            } else if ((c == ')' || c == ']') && depth > 0) {
+                depth--;
+            } else if (c == ' ' && i > 0 && depth == 0 && OPERATORS.indexOf(text.charAt(i - 1)) < 0) {
+                last = i;
+            }
+        }
+        return last;
     }
 }

@@ -80,13 +80,19 @@ final class ExplanationPanel implements Panel {
 
     @Override
     public float height(Canvas g, float width) {
-        return MARGIN + TITLE_LINE + codeHeight() + LINE * wrapped(g, width).size() + MARGIN;
+        return MARGIN + TITLE_LINE * titleLines(g, width).size() + codeHeight() + LINE * wrapped(g, width).size() + MARGIN;
+    }
+
+    /** The title wrapped in the heading's face, never cut: a title says what the panel explains. */
+    private List<String> titleLines(Canvas g, float width) {
+        g.textFont(fonts.heading);
+        return TextFit.wrap(g, title, Integer.MAX_VALUE, width - 2 * MARGIN);
     }
 
     /** Lines are drawn from their tops, each face's line taller than its glyphs: whole lines end at their line's bottom. */
     @Override
     public float wholeLinesIn(Canvas g, float width, float room) {
-        float bottom = MARGIN + TITLE_LINE;
+        float bottom = MARGIN + TITLE_LINE * titleLines(g, width).size();
         if (bottom > room) {
             return 0;
         }
@@ -128,10 +134,11 @@ final class ExplanationPanel implements Panel {
         g.textAlign(Canvas.LEFT, Canvas.TOP);
         float room = w - 2 * MARGIN;
         float line = y + MARGIN;
-        g.textFont(fonts.heading);
         g.fill(TEXT_COLOUR);
-        g.text(TextFit.shorten(g, title, room), x + MARGIN, line);
-        line += TITLE_LINE;
+        for (String titleLine : titleLines(g, w)) {
+            g.text(titleLine, x + MARGIN, line);
+            line += TITLE_LINE;
+        }
         g.textFont(fonts.code);
         g.fill(CODE_COLOUR);
         for (String codeLine : code) {
