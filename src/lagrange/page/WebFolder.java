@@ -77,15 +77,34 @@ public final class WebFolder {
 
     private static final String JAVASCRIPT_LOADER = "<script src=\"" + JAVASCRIPT + "\"></script>\n<script>main([]);</script>";
 
-    /** The runtime beside the page, and the module's bytes inside it, handed over as bytes so that nothing is fetched. */
+    /** What a browser that cannot load the module says instead of a blank page (the reason follows, as text). */
+    public static final String UNSUPPORTED = "This browser cannot run the sketch: it needs WebAssembly GC, which Chrome and Edge"
+            + " have from version 119, Firefox from 120 and Safari from 18.2. Open this page in a newer browser.";
+
+    /**
+     * The runtime beside the page, and the module's bytes inside it, handed over as bytes so that
+     * nothing is fetched; where the browser refuses the module (no WebAssembly GC), the page says
+     * so in words in place of the canvas.
+     */
     private static String wasmLoader(byte[] module) {
         return "<script type=\"text/plain\" id=\"wasm\">" + Base64.getEncoder().encodeToString(module) + "</script>\n"
                 + "<script src=\"" + WASM_RUNTIME + "\"></script>\n"
                 + "<script>(function () {\n"
-                + "  var text = atob(document.getElementById('wasm').textContent.trim());\n"
-                + "  var bytes = new Uint8Array(text.length);\n"
-                + "  for (var i = 0; i < text.length; i++) { bytes[i] = text.charCodeAt(i); }\n"
-                + "  TeaVM.wasmGC.load(bytes).then(function (teavm) { teavm.exports.main([]); });\n"
+                + "  function unsupported(why) {\n"
+                + "    var said = document.getElementById('unsupported');\n"
+                + "    said.textContent = '" + UNSUPPORTED + " (' + why + ')';\n"
+                + "    said.hidden = false;\n"
+                + "    document.getElementById('stage').hidden = true;\n"
+                + "  }\n"
+                + "  try {\n"
+                + "    var text = atob(document.getElementById('wasm').textContent.trim());\n"
+                + "    var bytes = new Uint8Array(text.length);\n"
+                + "    for (var i = 0; i < text.length; i++) { bytes[i] = text.charCodeAt(i); }\n"
+                + "    TeaVM.wasmGC.load(bytes).then(function (teavm) { teavm.exports.main([]); },\n"
+                + "        function (refused) { unsupported(String(refused)); });\n"
+                + "  } catch (refused) {\n"
+                + "    unsupported(String(refused));\n"
+                + "  }\n"
                 + "})();</script>";
     }
 

@@ -52,6 +52,8 @@ class SketchBrowserTest {
             assertEquals("", page.message());
             assertEquals(desktop.sketch.session().title(), page.driver.getTitle(), "the author's title");
         }
+        assertEquals(Boolean.TRUE, page.script("return document.getElementById('unsupported').hidden;"),
+                "no word of an unsupported browser where the sketch runs");
         String label = page.driver.findElement(org.openqa.selenium.By.id("stage")).getAttribute("aria-label");
         assertTrue(label.startsWith("function plot: method: recursive") && label.contains("5 constraints: (10, 500), (100, 300)"),
                 "the canvas's text alternative: " + label);
