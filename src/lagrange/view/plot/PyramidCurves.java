@@ -29,6 +29,8 @@ public final class PyramidCurves {
     private static final float DOT = 7;
     private static final float BELOW_DOT = 5;
     public static final float APEX_DOT = 11;
+    /** The probe's label's white ground: a line of the body text. */
+    private static final float LABEL_HEIGHT = 16;
 
     private PyramidCurves() {
     }
@@ -100,13 +102,38 @@ public final class PyramidCurves {
         String label = "t* = " + lagrange.plot.ShortNumbers.decimal(pyramid.probe()) + (pyramid.probeHeld() ? ", held" : "");
         float width = g.textWidth(label) + 6;
         float left = Math.max(0, Math.min(x - width / 2, Layout.STAGE - width));
-        float y = labelBelow ? bottom - 16 : top;
+        float y = labelBelow ? bottom - LABEL_HEIGHT : top;
+        float step = labelBelow ? -LABEL_HEIGHT : LABEL_HEIGHT;
+        // the dots at t* are drawn after the label: it moves along the probe until none covers it
+        while (coversLabel(pyramid, y) && y + step >= top && y + step <= bottom - LABEL_HEIGHT) {
+            y += step;
+        }
         g.noStroke();
         g.fill(255);
-        g.rect(left, y, width, 16);
+        g.rect(left, y, width, LABEL_HEIGHT);
         g.fill(PROBE_COLOUR);
         g.textAlign(Canvas.CENTER, Canvas.CENTER);
         g.text(label, left + width / 2, y + 7);
+    }
+
+    /**
+     * Whether a dot at t* (any level's value above the constraints': the pyramid's, and the key
+     * idea's G, B and R, which are its values for n = 3) would lie on a label from {@code y}.
+     */
+    static boolean coversLabel(Pyramid pyramid, float y) {
+        if (!pyramid.hasPolynomial()) {
+            return false;
+        }
+        ProbeValues values = pyramid.atProbe();
+        for (int j = 1; j < values.n(); j++) {
+            for (int i = 0; i + j < values.n(); i++) {
+                float dot = PlotPolyline.onCanvas(values.value(j, i), Layout.STAGE);
+                if (dot + APEX_DOT / 2 > y && dot - APEX_DOT / 2 < y + LABEL_HEIGHT) {
+                    return true;
+                }
+            }
+        }
+        return false;
     }
 
     /** A dot at t* on each drawn run's curve, and the apex on the polynomial (in the method's colour). */
