@@ -11,8 +11,12 @@ package lagrange.animation;
  */
 public record Timeline(double left, double right, double y) {
 
-    /** Pixels between the window's sides and the line's ends, room for the end times' labels. */
-    public static final double SIDE_MARGIN = 40;
+    /**
+     * Pixels between the window's sides and the line's ends: room for the end times' labels
+     * ("12.5 s", 42 units, and the tick's 6) and a margin of 12 or more beyond them, which a
+     * projector's edge or the column's divider leaves readable (issue 27, item 5).
+     */
+    public static final double SIDE_MARGIN = 60;
     /** The line's height above the window's bottom: above the help band and two message lines. */
     public static final double FROM_BOTTOM = 112;
     /** How far above and below the line a press still lands on it: the tick numbers' rows and the current time's. */
