@@ -33,6 +33,8 @@ public final class DrawnScene extends DelegatingCanvas {
     public final List<Disk> disks = new ArrayList<>();
     /** Each shape's vertices in window pixels, x then y. */
     public final List<float[]> polylines = new ArrayList<>();
+    private final PGraphicsJava2D g;
+    private boolean read;
     private final Deque<float[]> saved = new ArrayDeque<>();
     private float scale = 1;
     private float dx;
@@ -44,19 +46,33 @@ public final class DrawnScene extends DelegatingCanvas {
     private final List<Float> shape = new ArrayList<>();
 
     public DrawnScene(int width, int height) {
-        super(begun(width, height));
-        clip = new float[] {0, 0, width, height};
+        this(offscreen(width, height));
+    }
+
+    private DrawnScene(PGraphicsJava2D g) {
+        super(Offscreen.on(g));
+        this.g = g;
+        clip = new float[] {0, 0, g.width, g.height};
     }
 
     /** An offscreen Java2D canvas of this size, begun, as the window's is each frame. */
-    private static Canvas begun(int width, int height) {
+    private static PGraphicsJava2D offscreen(int width, int height) {
         PGraphicsJava2D g = new PGraphicsJava2D();
         g.setParent(Offscreen.APPLET);
         g.setPrimary(false);
         g.smooth(4);
         g.setSize(width, height);
         g.beginDraw();
-        return Offscreen.on(g);
+        return g;
+    }
+
+    /** The colour drawn at window pixel (x, y), ARGB: read once the frame is drawn, so draw nothing after. */
+    public int pixel(int x, int y) {
+        if (!read) {
+            g.loadPixels();
+            read = true;
+        }
+        return g.pixels[y * g.width + x];
     }
 
     /** The frame of {@code content} drawn on a new scene of this size, laid out as the window lays it out. */

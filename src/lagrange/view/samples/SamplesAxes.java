@@ -64,6 +64,8 @@ final class SamplesAxes {
     private static final int AXIS_TEXT = 0xFF404040;
     /** f's name, a darker grey than its curve, to be read. */
     private static final int LEGEND_GREY = 0xFF8C8C8C;
+    /** How far a legend line's white ground reaches beyond its text. */
+    private static final float GROUND = 2;
 
     private static void grid(Canvas g, SamplesFrame frame, float y, boolean zero) {
         g.stroke(zero ? FunctionSamplesView.AXIS_COLOUR : FunctionSamplesView.GRID_COLOUR);
@@ -83,16 +85,24 @@ final class SamplesAxes {
     /**
      * What is drawn: f in grey, P in the method's colour, the error panel's |P - f|. At the top,
      * an eighth in from the left: where none of the functions goes, and where the polynomial's
-     * swings near the ends do not reach.
+     * swings near the ends do not reach. Each line lies on its own white ground, so that a curve
+     * that does pass there (the error at n = 40 reaches the panel's top) runs behind it, never
+     * through it (issue 27, item 16).
      */
     static void legend(Canvas g, SamplesFrame frame, SampledFunction f, int n, Method method, int colour) {
         g.textAlign(Canvas.LEFT, Canvas.TOP);
         float x = frame.left() + (frame.right() - frame.left()) / 8f;
-        g.fill(LEGEND_GREY);
-        g.text("f(x) = " + f.formula(), x, frame.top() + 3);
+        grounded(g, "f(x) = " + f.formula(), x, frame.top() + 3, LEGEND_GREY);
+        grounded(g, "P, degree " + (n - 1) + ", " + method.label(), x, frame.top() + 19, colour);
+        grounded(g, "|P(x) - f(x)|, log scale", frame.left() + 6, frame.errorTop() + 3, AXIS_TEXT);
+    }
+
+    /** A line of text from its top left corner, on a white ground a little larger than it. */
+    private static void grounded(Canvas g, String text, float x, float top, int colour) {
+        g.noStroke();
+        g.fill(255);
+        g.rect(x - GROUND, top - GROUND, g.textWidth(text) + 2 * GROUND, g.textAscent() + g.textDescent() + 2 * GROUND);
         g.fill(colour);
-        g.text("P, degree " + (n - 1) + ", " + method.label(), x, frame.top() + 19);
-        g.fill(AXIS_TEXT);
-        g.text("|P(x) - f(x)|, log scale", frame.left() + 6, frame.errorTop() + 3);
+        g.text(text, x, top);
     }
 }
