@@ -93,8 +93,14 @@ public final class Header {
         g.textFont(fonts.text);
         boolean broken = !author.authorProblem.isEmpty();
         g.fill(broken ? MESSAGE_COLOUR : 0xFF000000);
-        g.text(TextFit.shorten(g, broken ? author.authorProblem : author.name, lineWidth(g, 1)), MARGIN,
-                TOP_BASELINES[1]);
+        if (broken) {
+            g.text(TextFit.shorten(g, author.authorProblem, lineWidth(g, 1)), MARGIN, TOP_BASELINES[1]);
+        } else { // the whole name, the last name too, however long: smaller rather than cut
+            float width = lineWidth(g, 1);
+            TextFit.shrunk(g, fonts.text, author.name, width);
+            g.text(author.name, MARGIN, TOP_BASELINES[1]);
+            g.textFont(fonts.text);
+        }
         g.fill(0);
         String line = lessonLine.isEmpty() ? modeLine(index, modes, mode.name()) : lessonLine;
         g.text(TextFit.shorten(g, line, lineWidth(g, 2)), MARGIN, TOP_BASELINES[2]);

@@ -3,6 +3,7 @@ package lagrange.view;
 import java.util.ArrayList;
 import java.util.List;
 import lagrange.draw.Canvas;
+import lagrange.draw.Face;
 
 /**
  * Fits text into a width in the current font of a graphics: shortened with an ellipsis, or
@@ -29,6 +30,27 @@ public final class TextFit {
             end--;
         }
         return end == 0 ? "" : text.substring(0, end).stripTrailing() + ELLIPSIS;
+    }
+
+    /**
+     * {@code face}, or a smaller size of it in which the whole text fits {@code width}: for a
+     * text that must never lose its end, as the student's name, whose last name the lecture asks
+     * for on every picture. It leaves g's font set to the face returned.
+     */
+    public static Face shrunk(Canvas g, Face face, String text, float width) {
+        g.textFont(face);
+        float measured = g.textWidth(text);
+        if (measured <= width || measured <= 0) {
+            return face;
+        }
+        // widths scale with the size; the floor and one step down absorb the rounding of glyphs
+        Face smaller = new Face(face.family(), face.bold(), (float) Math.floor(face.size() * width / measured * 10) / 10);
+        g.textFont(smaller);
+        while (g.textWidth(text) > width && smaller.size() > 1) {
+            smaller = new Face(face.family(), face.bold(), smaller.size() - 0.5f);
+            g.textFont(smaller);
+        }
+        return smaller;
     }
 
     /**
