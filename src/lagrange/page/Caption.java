@@ -62,6 +62,7 @@ final class Caption {
             parts.add("pyramid at t* = " + number(probe)
                     + (file.get("level") instanceof Double level ? ", level " + number(level) : ""));
         }
+        addText(parts, file.get("explain"), "", "explaining: "); // the panel 'e' showed
     }
 
     private static void curve(Map<?, ?> file, List<String> parts) {
@@ -75,6 +76,9 @@ final class Caption {
         }
         if (Boolean.TRUE.equals(file.get("global"))) {
             parts.add("with the global polynomial");
+        }
+        if (Boolean.TRUE.equals(file.get("catmullRom"))) {
+            parts.add("with the Catmull-Rom curve");
         }
     }
 
@@ -97,6 +101,12 @@ final class Caption {
         addText(parts, nodes, " nodes");
         if (file.get("n") instanceof Double n) {
             parts.add("n = " + number(n));
+        }
+        if (file.get("offsets") instanceof List<?> offsets) {
+            long dragged = offsets.stream().filter(o -> o instanceof Double offset && offset != 0).count();
+            if (dragged > 0) { // a sample dragged off f: the noise the picture shows on one datum
+                parts.add(dragged + (dragged == 1 ? " sample" : " samples") + " dragged off f (noisy data)");
+            }
         }
     }
 

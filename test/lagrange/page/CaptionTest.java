@@ -30,6 +30,8 @@ class CaptionTest {
                 + " | function plot, 1 point, iterative, pyramid at t* = 12.5",
         "`{\"mode\": \"function plot\", \"n\": \"5\", \"method\": 3, \"level\": 2}` | function plot",
         "`{\"mode\": \"function plot\", \"n\": 0, \"method\": \" \"}`                | function plot, 0 points",
+        // issue 27, item 14: the explanation shown ('e'), as FunctionPlotView.snapshot writes it
+        "`{\"mode\": \"function plot\", \"n\": 3, \"explain\": \"key idea\"}` | function plot, 3 points, explaining: key idea",
         // the curve: points, level, t-values, the J-spline when shown, the global polynomial when shown
         "`{\"mode\": \"curve by subdivision\", \"points\": [{}, {}], \"levels\": 5, \"parametrization\": \"chordal\","
                 + " \"jSpline\": {\"shown\": true, \"s\": 0.5}, \"global\": true}`"
@@ -39,6 +41,10 @@ class CaptionTest {
                 + " | curve by subdivision, 0 points",
         "`{\"mode\": \"curve by subdivision\", \"jSpline\": {\"shown\": true}, \"global\": \"yes\"}`"
                 + " | curve by subdivision, with the J-spline",
+        // the Catmull-Rom curve when it is on, as SubdivisionCurveView.snapshot writes it
+        "`{\"mode\": \"curve by subdivision\", \"points\": [{}, {}, {}], \"catmullRom\": true}`"
+                + " | curve by subdivision, 3 points, with the Catmull-Rom curve",
+        "`{\"mode\": \"curve by subdivision\", \"catmullRom\": \"true\"}` | curve by subdivision",
         // the animation: keyframes, scheme, time, playing
         "`{\"mode\": \"animation\", \"keyframes\": [{}, {}, {}], \"scheme\": \"global\", \"time\": 1.25, \"playing\": true}`"
                 + " | animation, 3 keyframes, global polynomial, at t = 1.25 s, playing",
@@ -49,6 +55,12 @@ class CaptionTest {
         "`{\"mode\": \"function samples\", \"function\": \"runge\", \"nodes\": \"chebyshev\", \"n\": 9}`"
                 + " | function samples, f = runge, chebyshev nodes, n = 9",
         "`{\"mode\": \"function samples\", \"nodes\": [0, 0.5, 1]}` | function samples, 3 nodes",
+        // a sample dragged off f, its offsets as FunctionSamplesView.snapshot writes them
+        "`{\"mode\": \"function samples\", \"n\": 3, \"offsets\": [0, 0.25, 0]}`"
+                + " | function samples, n = 3, 1 sample dragged off f (noisy data)",
+        "`{\"mode\": \"function samples\", \"n\": 3, \"offsets\": [0.5, -0.25, 0]}`"
+                + " | function samples, n = 3, 2 samples dragged off f (noisy data)",
+        "`{\"mode\": \"function samples\", \"n\": 2, \"offsets\": [0, 0]}` | function samples, n = 2",
         // a mode this page does not know, and none
         "`{\"mode\": \"sculpture\", \"n\": 4}`                 | sculpture",
         "`{\"n\": 4}`                                          | a snapshot that names no mode",
