@@ -215,10 +215,7 @@ final class RealWindow implements AutoCloseable {
         Thread.sleep(800);
     }
 
-    /**
-     * Resizes the window to each size in turn, {@code gapsMs} apart (cycled), without waiting for
-     * the sketch to follow: a user dragging a corner fast, or a window manager snapping sizes.
-     */
+    /** Resizes the window to each size in turn, {@code gapsMs} apart (cycled), not waiting: a corner dragged fast. */
     void resizeBurst(List<int[]> sizes, int... gapsMs) throws IOException, InterruptedException {
         for (int k = 0; k < sizes.size(); k++) {
             xdotool("windowsize", window, Integer.toString(sizes.get(k)[0]), Integer.toString(sizes.get(k)[1]));

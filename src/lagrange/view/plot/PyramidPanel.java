@@ -85,10 +85,7 @@ public final class PyramidPanel implements Panel {
         return Math.min(values.n(), mostRows);
     }
 
-    /**
-     * Lines an entry takes in a column this wide: one ("P012 229.6 s 1.532") where every entry
-     * fits so, else two ("P012 229.6" over "s 1.532"), else three (name, value, s).
-     */
+    /** Lines an entry takes: one ("P012 229.6 s 1.532") where all fit so, else two (value over s), else three. */
     private int cellLines(Canvas g, float width) {
         if (width == linesWidth) {
             return lines;
