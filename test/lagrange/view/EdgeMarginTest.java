@@ -2,11 +2,8 @@ package lagrange.view;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.File;
 import java.util.ArrayList;
 import java.util.List;
-import lagrange.lesson.Lesson;
-import lagrange.lesson.LessonText;
 import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 
@@ -58,21 +55,11 @@ class EdgeMarginTest {
     @Test
     void everyTextKeepsItsMarginOnEveryLessonPageAndExample() {
         List<String> problems = new ArrayList<>();
-        OpenerTest fresh = new OpenerTest();
-        Opener opener = new Opener(new File("target/none"), new File("target/none"), fresh.views);
-        Presenter presenter = new Presenter(Offscreen.FONTS);
-        for (Opener.Opened opened = presenter.start(Lesson.pagesIn(LessonText.LESSON), "lesson", opener);
-                opened.view() >= 0; opened = presenter.step(1, opener)) {
-            presenter.toggleReveal();
-            View view = fresh.views.get(opened.view());
-            check(presenter.title(), new Frame.Content(view, opened.view(), 4, "", List.of(presenter.panel(view.mode())),
-                    presenter.line()), problems);
-        }
-        for (File example : new File("data/examples").listFiles((d, n) -> n.endsWith(".json"))) {
-            OpenerTest opened = new OpenerTest();
-            int view = new Opener(new File("target/none"), new File("target/none"), opened.views).open(example).view();
-            check(example.getName(), new Frame.Content(opened.views.get(view), view, 4, "", List.of()), problems);
-        }
+        new ShownPages().eachLessonPage(page -> {
+            page.presenter.toggleReveal();
+            check(page.presenter.title(), page.content(), problems);
+        });
+        ShownPages.eachExample((name, content) -> check(name, content, problems));
         assertTrue(problems.isEmpty(), problems.size() + " texts too close to an edge:\n" + String.join("\n", problems));
     }
 }

@@ -4,12 +4,9 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.File;
 import java.util.ArrayList;
 import java.util.List;
 import lagrange.draw.Canvas;
-import lagrange.lesson.Lesson;
-import lagrange.lesson.LessonText;
 import lagrange.plot.FunctionPlot;
 import lagrange.view.plot.FunctionPlotView;
 import lagrange.window.Layout;
@@ -81,16 +78,10 @@ class FormulaWrapTest {
     @Test
     void noPanelOfTheLessonOrOfAnExplanationIsCutWithAnEllipsis() {
         List<String> cut = new ArrayList<>();
-        OpenerTest fresh = new OpenerTest();
-        Opener opener = new Opener(new File("target/none"), new File("target/none"), fresh.views);
-        Presenter presenter = new Presenter(Offscreen.FONTS);
-        for (Opener.Opened opened = presenter.start(Lesson.pagesIn(LessonText.LESSON), "lesson", opener);
-                opened.view() >= 0; opened = presenter.step(1, opener)) {
-            presenter.toggleReveal();
-            View view = fresh.views.get(opened.view());
-            columnTexts(new Frame.Content(view, opened.view(), 4, "", List.of(presenter.panel(view.mode())),
-                    presenter.line())).stream().filter(t -> t.contains(TextFit.ELLIPSIS)).forEach(cut::add);
-        }
+        new ShownPages().eachLessonPage(page -> {
+            page.presenter.toggleReveal();
+            columnTexts(page.content()).stream().filter(t -> t.contains(TextFit.ELLIPSIS)).forEach(cut::add);
+        });
         FunctionPlot plot = new FunctionPlot(Layout.STAGE, Layout.STAGE);
         for (int t = 100; t <= 300; t += 100) {
             plot.key('.', t, 200 + t / 2);

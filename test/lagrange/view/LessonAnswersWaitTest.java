@@ -4,10 +4,8 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.File;
+import java.util.ArrayList;
 import java.util.List;
-import lagrange.lesson.Lesson;
-import lagrange.lesson.LessonText;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -17,61 +15,49 @@ import org.junit.jupiter.api.Test;
  */
 class LessonAnswersWaitTest {
 
-    private final OpenerTest fresh = new OpenerTest();
-    private final Opener opener = new Opener(new File("target/none"), new File("target/none"), fresh.views);
-    private final Presenter presenter = new Presenter(Offscreen.FONTS);
-
-    /** The frame of the page on now, in the window a classroom's projector gives (and the default one). */
-    private List<String> drawnTexts(int view, int width, int height) {
-        View shown = fresh.views.get(view);
-        return DrawnScene.of(new Frame.Content(shown, view, fresh.views.size(), "",
-                List.of(presenter.panel(shown.mode())), presenter.line()), width, height).texts.stream()
-                .map(DrawnScene.Text::text).toList();
+    /** The texts of the page on now, drawn in the window a classroom's projector gives (and the default one). */
+    private static List<String> drawnTexts(ShownPages page, int width, int height) {
+        return DrawnScene.of(page.content(), width, height).texts.stream().map(DrawnScene.Text::text).toList();
     }
 
     @Test
     void thePyramidKeepsItsWeightsBackUntilEnterOnPracticeThreeAndFour() {
-        int checked = 0;
-        for (Opener.Opened opened = presenter.start(Lesson.pagesIn(LessonText.LESSON), "lesson", opener);
-                opened.view() >= 0; opened = presenter.step(1, opener)) {
-            String firstWeight = presenter.title().startsWith("Practice problem 3") ? "w0 -1/6"
-                    : presenter.title().startsWith("Practice problem 4") ? "w0 -1/16" : null;
+        List<String> checked = new ArrayList<>();
+        new ShownPages().eachLessonPage(page -> {
+            String title = page.presenter.title();
+            String firstWeight = title.startsWith("Practice problem 3") ? "w0 -1/6"
+                    : title.startsWith("Practice problem 4") ? "w0 -1/16" : null;
             if (firstWeight == null) {
-                continue;
+                return;
             }
-            List<String> small = drawnTexts(opened.view(), 600, 600);
-            assertFalse(small.contains(firstWeight), presenter.title() + " before ENTER, 600 x 600: " + small);
+            List<String> small = drawnTexts(page, 600, 600);
+            assertFalse(small.contains(firstWeight), title + " before ENTER, 600 x 600: " + small);
             // beside the drawing the pyramid has room: its row of weights says how to see them, then shows them
-            List<String> before = drawnTexts(opened.view(), 1920, 1080);
-            assertFalse(before.contains(firstWeight), presenter.title() + " before ENTER: " + before);
+            List<String> before = drawnTexts(page, 1920, 1080);
+            assertFalse(before.contains(firstWeight), title + " before ENTER: " + before);
             assertTrue(before.stream().anyMatch(t -> t.contains("ENTER shows them")), "the row says how to see them: " + before);
-            presenter.toggleReveal();
-            List<String> after = drawnTexts(opened.view(), 1920, 1080);
-            assertTrue(after.contains(firstWeight), presenter.title() + " after ENTER: " + after);
-            checked++;
-        }
-        assertEquals(2, checked, "practice 3 and 4");
+            page.presenter.toggleReveal();
+            List<String> after = drawnTexts(page, 1920, 1080);
+            assertTrue(after.contains(firstWeight), title + " after ENTER: " + after);
+            checked.add(title);
+        });
+        assertEquals(2, checked.size(), "practice 3 and 4: " + checked);
     }
 
     @Test
     void enterIsNamedOnlyWhereThereIsAnAnswerAndElsewhereSaysThereIsNone() {
-        int answered = 0;
-        int unanswered = 0;
-        for (Opener.Opened opened = presenter.start(Lesson.pagesIn(LessonText.LESSON), "lesson", opener);
-                opened.view() >= 0; opened = presenter.step(1, opener)) {
-            boolean hasAnswer = drawnTexts(opened.view(), 600, 600).stream().anyMatch(t -> t.contains("ENTER shows the answer"));
-            assertEquals(hasAnswer, presenter.line().contains("ENTER: answer"), presenter.line());
-            presenter.toggleReveal();
-            List<String> revealed = drawnTexts(opened.view(), 600, 600);
+        List<String> answered = new ArrayList<>();
+        List<String> unanswered = new ArrayList<>();
+        new ShownPages().eachLessonPage(page -> {
+            boolean hasAnswer = drawnTexts(page, 600, 600).stream().anyMatch(t -> t.contains("ENTER shows the answer"));
+            assertEquals(hasAnswer, page.presenter.line().contains("ENTER: answer"), page.presenter.line());
+            page.presenter.toggleReveal();
+            List<String> revealed = drawnTexts(page, 600, 600);
             String all = String.join(" ", revealed);
-            assertEquals(!hasAnswer, all.contains("This page has no answer to reveal"), presenter.title() + ": " + revealed);
-            if (hasAnswer) {
-                answered++;
-            } else {
-                unanswered++;
-            }
-        }
-        assertEquals(5, answered, "the five practice problems");
-        assertEquals(16, unanswered, "the slides");
+            assertEquals(!hasAnswer, all.contains("This page has no answer to reveal"), page.presenter.title() + ": " + revealed);
+            (hasAnswer ? answered : unanswered).add(page.presenter.title());
+        });
+        assertEquals(5, answered.size(), "the five practice problems: " + answered);
+        assertEquals(16, unanswered.size(), "the slides");
     }
 }

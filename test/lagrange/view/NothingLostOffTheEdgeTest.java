@@ -3,11 +3,8 @@ package lagrange.view;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.File;
 import java.util.ArrayList;
 import java.util.List;
-import lagrange.lesson.Lesson;
-import lagrange.lesson.LessonText;
 import lagrange.plot.FunctionPlot;
 import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
@@ -77,24 +74,16 @@ class NothingLostOffTheEdgeTest {
 
     @Test
     void everyLessonPageShowsItsTextWholeOrSaysThatMoreFollows() {
-        OpenerTest fresh = new OpenerTest();
-        Opener opener = new Opener(new File("target/none"), new File("target/none"), fresh.views);
-        Presenter presenter = new Presenter(Offscreen.FONTS);
         List<String> problems = new ArrayList<>();
-        int pages = 0;
-        for (Opener.Opened opened = presenter.start(Lesson.pagesIn(LessonText.LESSON), "lesson", opener);
-                opened.view() >= 0; opened = presenter.step(1, opener)) {
-            View view = fresh.views.get(opened.view());
+        int pages = new ShownPages().eachLessonPage(page -> {
             for (String state : new String[] {"before ENTER", "after ENTER"}) {
-                String found = problems(presenter.title() + ", " + state, new Frame.Content(view, opened.view(),
-                        fresh.views.size(), "", List.of(presenter.panel(view.mode())), presenter.line()));
+                String found = problems(page.presenter.title() + ", " + state, page.content());
                 if (!found.isEmpty()) {
                     problems.add(found);
                 }
-                presenter.toggleReveal();
+                page.presenter.toggleReveal();
             }
-            pages++;
-        }
+        });
         assertEquals(21, pages);
         assertTrue(problems.isEmpty(), String.join("\n", problems));
     }

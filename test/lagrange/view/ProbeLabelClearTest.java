@@ -2,11 +2,8 @@ package lagrange.view;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.File;
 import java.util.ArrayList;
 import java.util.List;
-import lagrange.lesson.Lesson;
-import lagrange.lesson.LessonText;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -37,24 +34,9 @@ class ProbeLabelClearTest {
     @Test
     void noDiskLiesOnTheProbesLabelOnAnyLessonPageOrExample() {
         List<String> problems = new ArrayList<>();
-        OpenerTest fresh = new OpenerTest();
-        Opener opener = new Opener(new File("target/none"), new File("target/none"), fresh.views);
-        Presenter presenter = new Presenter(Offscreen.FONTS);
-        int probed = 0;
-        for (Opener.Opened opened = presenter.start(Lesson.pagesIn(LessonText.LESSON), "lesson", opener);
-                opened.view() >= 0; opened = presenter.step(1, opener)) {
-            View view = fresh.views.get(opened.view());
-            check(presenter.title(), new Frame.Content(view, opened.view(), 4, "", List.of(presenter.panel(view.mode())),
-                    presenter.line()), problems);
-            probed++;
-        }
-        File[] examples = new File("data/examples").listFiles((d, n) -> n.endsWith(".json"));
-        for (File example : examples) {
-            OpenerTest opened = new OpenerTest();
-            int view = new Opener(new File("target/none"), new File("target/none"), opened.views).open(example).view();
-            check(example.getName(), new Frame.Content(opened.views.get(view), view, 4, "", List.of()), problems);
-        }
-        assertTrue(probed == 21 && examples.length >= 9, probed + " pages, " + examples.length + " examples");
+        int pages = new ShownPages().eachLessonPage(page -> check(page.presenter.title(), page.content(), problems));
+        int examples = ShownPages.eachExample((name, content) -> check(name, content, problems));
+        assertTrue(pages == 21 && examples >= 9, pages + " pages, " + examples + " examples");
         assertTrue(problems.isEmpty(), String.join("\n", problems));
     }
 }
