@@ -1,10 +1,11 @@
 package lagrange.draw;
 
-import java.util.ArrayDeque;
-import java.util.Deque;
 import static lagrange.draw.SvgText.escape;
 import static lagrange.draw.SvgText.n;
 import static lagrange.draw.SvgText.paint;
+
+import java.util.ArrayDeque;
+import java.util.Deque;
 
 /**
  * The canvas as an SVG file: the frame the window shows, at its size, as vector shapes, with

@@ -22,7 +22,7 @@ import lagrange.files.StateLink;
  * author and the face of the data the page is written from in place of the built-in ones. The
  * page then links it ("Run it in your browser") and each snapshot's state in it ("open it live").
  */
-final class AppletCopy {
+public final class AppletCopy {
 
     static final String FOLDER = "applet";
     static final String PAGE = FOLDER + "/index.html";
@@ -47,7 +47,7 @@ final class AppletCopy {
         }
         File built = new File(working, "target/web");
         if (new File(built, "index.html").isFile()) {
-            copy(built.toPath(), into.toPath());
+            copyTree(built.toPath(), into.toPath());
         } else if (builtIn == null || !copyBuiltIn(builtIn, into.toPath())) {
             return false;
         }
@@ -76,11 +76,11 @@ final class AppletCopy {
         try {
             URI uri = marker.toURI();
             if ("file".equals(uri.getScheme())) {
-                copy(Path.of(uri).getParent(), into);
+                copyTree(Path.of(uri).getParent(), into);
                 return true;
             }
             try (FileSystem jar = FileSystems.newFileSystem(uri, Map.of())) {
-                copy(jar.getPath("/" + FOLDER), into);
+                copyTree(jar.getPath("/" + FOLDER), into);
                 return true;
             }
         } catch (URISyntaxException unreadable) {
@@ -88,7 +88,8 @@ final class AppletCopy {
         }
     }
 
-    private static void copy(Path from, Path into) throws IOException {
+    /** Copies the tree {@code from} (a folder, or one inside the jar) into {@code into}, replacing what is there. */
+    public static void copyTree(Path from, Path into) throws IOException {
         try (Stream<Path> tree = Files.walk(from)) {
             for (Path source : tree.sorted().toList()) {
                 Path target = into.resolve(from.relativize(source).toString());

@@ -1,13 +1,13 @@
 package lagrange.page;
 
-import lagrange.files.Json;
-import lagrange.files.ReadProblem;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.util.List;
+import lagrange.files.Json;
+import lagrange.files.ReadProblem;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
-import org.junit.jupiter.api.Test;
 
 /** A snapshot's caption from its JSON, in every mode, with its title and lesson page. */
 class CaptionTest {

@@ -1,8 +1,5 @@
 package lagrange.sketch;
 
-import lagrange.view.Geometry;
-import lagrange.view.NumberedDisk;
-import lagrange.view.Header;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -11,6 +8,9 @@ import java.awt.image.BufferedImage;
 import lagrange.Subdivision;
 import lagrange.curve.Scheme;
 import lagrange.curve.SubdivisionCurve;
+import lagrange.view.Geometry;
+import lagrange.view.Header;
+import lagrange.view.NumberedDisk;
 import lagrange.view.curve.SubdivisionCurveView;
 import org.junit.jupiter.api.Test;
 import processing.data.JSONObject;

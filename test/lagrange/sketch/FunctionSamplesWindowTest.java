@@ -1,12 +1,12 @@
 package lagrange.sketch;
 
-import lagrange.view.OpenerTest;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import lagrange.samples.FunctionSamples;
 import lagrange.samples.SampledFunction;
+import lagrange.view.OpenerTest;
 import org.junit.jupiter.api.Test;
 import processing.data.JSONObject;
 

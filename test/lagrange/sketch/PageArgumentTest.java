@@ -1,6 +1,5 @@
 package lagrange.sketch;
 
-import lagrange.view.Header;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -14,6 +13,7 @@ import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
 import lagrange.page.ProjectPage;
+import lagrange.view.Header;
 import org.junit.jupiter.api.Test;
 
 /**

@@ -1,6 +1,5 @@
 package lagrange.sketch;
 
-import lagrange.view.Header;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.fail;
 
@@ -17,6 +16,7 @@ import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
+import lagrange.view.Header;
 import org.junit.jupiter.api.Assumptions;
 import processing.data.JSONObject;
 

@@ -1,6 +1,5 @@
 package lagrange.sketch;
 
-import lagrange.view.Offscreen;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -11,6 +10,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
 import lagrange.plot.FunctionPlot;
+import lagrange.view.Offscreen;
 import lagrange.view.plot.FunctionPlotView;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;

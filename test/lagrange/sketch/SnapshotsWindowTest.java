@@ -1,10 +1,10 @@
 package lagrange.sketch;
 
-import lagrange.view.Header;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
+import lagrange.view.Header;
 import org.junit.jupiter.api.Test;
 
 /** In the real window: 'P' snaps like 'p', and no picture shows the notice of the snap before it. */

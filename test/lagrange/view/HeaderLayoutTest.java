@@ -1,7 +1,5 @@
 package lagrange.view;
 
-import lagrange.sketch.Pixels;
-import lagrange.window.Layout;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
@@ -9,15 +7,17 @@ import java.nio.file.Path;
 import java.util.List;
 import lagrange.animation.AnimationModel;
 import lagrange.curve.SubdivisionCurve;
+import lagrange.files.JsonObject;
 import lagrange.mode.Mode;
 import lagrange.plot.FunctionPlot;
+import lagrange.sketch.Pixels;
 import lagrange.view.animation.AnimationView;
 import lagrange.view.curve.SubdivisionCurveView;
 import lagrange.view.plot.FunctionPlotView;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import processing.core.PGraphics;
-import lagrange.files.JsonObject;
 
 /** Every text of the header stays in its room: never under the picture, never past the window. */
 class HeaderLayoutTest {

@@ -1,8 +1,5 @@
 package lagrange.view;
 
-import lagrange.sketch.Pixels;
-import lagrange.sketch.Console;
-import lagrange.window.Layout;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -11,7 +8,10 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import lagrange.files.ReadProblem;
 import lagrange.plot.FunctionPlot;
+import lagrange.sketch.Console;
+import lagrange.sketch.Pixels;
 import lagrange.view.plot.FunctionPlotView;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import processing.awt.PGraphicsJava2D;

@@ -1,18 +1,18 @@
 package lagrange.view;
 
-import lagrange.sketch.Console;
-import lagrange.window.Layout;
-import lagrange.files.Json;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.File;
 import java.util.List;
+import lagrange.files.Json;
 import lagrange.files.ReadProblem;
 import lagrange.lesson.Lesson;
 import lagrange.lesson.PageNotes;
 import lagrange.plot.FunctionPlot;
+import lagrange.sketch.Console;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 
 /** The lecture's lesson as shipped: every page opens with no refusal and has a caption; the practice answers are computed. */

@@ -1,6 +1,5 @@
 package lagrange.view;
 
-import lagrange.sketch.Console;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -15,6 +14,7 @@ import lagrange.animation.AnimationModel;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.mode.Mode;
 import lagrange.plot.FunctionPlot;
+import lagrange.sketch.Console;
 import net.jqwik.api.Arbitraries;
 import net.jqwik.api.Arbitrary;
 import net.jqwik.api.Combinators;

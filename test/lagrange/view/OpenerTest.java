@@ -1,8 +1,5 @@
 package lagrange.view;
 
-import lagrange.sketch.Console;
-import lagrange.window.Layout;
-import lagrange.files.Json;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -22,13 +19,16 @@ import java.util.stream.Stream;
 import lagrange.animation.AnimationModel;
 import lagrange.animation.Keyframe;
 import lagrange.curve.SubdivisionCurve;
+import lagrange.files.Json;
 import lagrange.mode.Area;
 import lagrange.plot.FunctionPlot;
 import lagrange.samples.FunctionSamples;
+import lagrange.sketch.Console;
 import lagrange.view.animation.AnimationView;
 import lagrange.view.curve.SubdivisionCurveView;
 import lagrange.view.plot.FunctionPlotView;
 import lagrange.view.samples.FunctionSamplesView;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;

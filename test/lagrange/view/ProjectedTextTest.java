@@ -1,6 +1,5 @@
 package lagrange.view;
 
-import lagrange.window.Layout;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -10,10 +9,11 @@ import java.util.ArrayList;
 import java.util.List;
 import lagrange.lesson.Lesson;
 import lagrange.plot.FunctionPlot;
+import lagrange.sketch.ProcessingCanvas;
 import lagrange.view.plot.FunctionPlotView;
 import lagrange.view.plot.PyramidPanel;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
-import lagrange.sketch.ProcessingCanvas;
 import processing.awt.PGraphicsJava2D;
 import processing.core.PFont;
 

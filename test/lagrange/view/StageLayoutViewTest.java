@@ -1,6 +1,5 @@
 package lagrange.view;
 
-import lagrange.sketch.Pixels;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -10,6 +9,7 @@ import lagrange.Neville;
 import lagrange.animation.AnimationModel;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.plot.FunctionPlot;
+import lagrange.sketch.Pixels;
 import lagrange.view.animation.AnimationView;
 import lagrange.view.curve.SubdivisionCurveView;
 import lagrange.view.plot.FunctionPlotView;

@@ -1,6 +1,5 @@
 package lagrange.view;
 
-import lagrange.window.Layout;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -10,6 +9,7 @@ import lagrange.plot.FunctionPlot;
 import lagrange.view.animation.AnimationView;
 import lagrange.view.curve.SubdivisionCurveView;
 import lagrange.view.plot.FunctionPlotView;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 
 /** Each view's status line says what the issue asks the window to show. */

@@ -8,6 +8,7 @@ import java.util.Comparator;
 import java.util.stream.Stream;
 import lagrange.files.ReadProblem;
 import lagrange.files.StateLink;
+import lagrange.page.AppletCopy;
 import lagrange.view.Key;
 
 /**
@@ -24,7 +25,7 @@ final class JvmSketch implements AutoCloseable {
     JvmSketch() {
         try {
             working = Files.createTempDirectory("lagrange-jvm-sketch-");
-            copy(Path.of("data"), working.resolve("data"));
+            AppletCopy.copyTree(Path.of("data"), working.resolve("data"));
         } catch (IOException unreadable) {
             throw new UncheckedIOException(unreadable);
         }
@@ -60,19 +61,6 @@ final class JvmSketch implements AutoCloseable {
             return StateLink.decode(link.substring(link.indexOf('#') + 1));
         } catch (ReadProblem bad) {
             throw new AssertionError("the page's link does not decode: " + bad.getMessage(), bad);
-        }
-    }
-
-    private static void copy(Path from, Path into) throws IOException {
-        try (Stream<Path> tree = Files.walk(from)) {
-            for (Path source : tree.sorted().toList()) {
-                Path target = into.resolve(from.relativize(source).toString());
-                if (Files.isDirectory(source)) {
-                    Files.createDirectories(target);
-                } else {
-                    Files.copy(source, target);
-                }
-            }
         }
     }
 

@@ -13,6 +13,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
+import lagrange.page.AppletCopy;
 import lagrange.page.ProjectPage;
 import org.junit.jupiter.api.Test;
 
@@ -28,7 +29,7 @@ class ProjectPageLinkBrowserTest {
         WebPage.require();
         Path working = Files.createTempDirectory("lagrange-page-link-");
         try (WebPage page = WebPage.start(1280, 800, 1)) {
-            copy(WebPage.BUILD, working.resolve("target/web"));
+            AppletCopy.copyTree(WebPage.BUILD, working.resolve("target/web"));
             Path data = Files.createDirectories(working.resolve("data"));
             Files.writeString(data.resolve("author.json"), "{\"title\": \"Ann's applet\", \"name\": \"Ann LEE\"}");
             Path pictures = Files.createDirectories(working.resolve("pictures"));
@@ -55,19 +56,6 @@ class ProjectPageLinkBrowserTest {
             try (Stream<Path> tree = Files.walk(working)) {
                 for (Path p : tree.sorted(Comparator.reverseOrder()).toList()) {
                     Files.delete(p);
-                }
-            }
-        }
-    }
-
-    private static void copy(Path from, Path into) throws IOException {
-        try (Stream<Path> tree = Files.walk(from)) {
-            for (Path source : tree.sorted().toList()) {
-                Path target = into.resolve(from.relativize(source).toString());
-                if (Files.isDirectory(source)) {
-                    Files.createDirectories(target);
-                } else {
-                    Files.copy(source, target);
                 }
             }
         }

@@ -1,7 +1,5 @@
 package lagrange.view.animation;
 
-import lagrange.sketch.Pixels;
-import lagrange.window.Layout;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -9,9 +7,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import lagrange.animation.AnimationModel;
 import lagrange.animation.Keyframe;
-import lagrange.view.Offscreen;
-
+import lagrange.sketch.Pixels;
 import lagrange.sketch.Sketch;
+import lagrange.view.Offscreen;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 import processing.core.PGraphics;
 import processing.data.JSONObject;

@@ -1,7 +1,5 @@
 package lagrange.view.curve;
 
-import lagrange.sketch.Pixels;
-import lagrange.window.Layout;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -9,15 +7,16 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import lagrange.curve.Curves;
 import lagrange.curve.Scheme;
 import lagrange.curve.SubdivisionCurve;
+import lagrange.files.Json;
+import lagrange.sketch.Pixels;
+import lagrange.sketch.Sketch;
 import lagrange.view.Column;
 import lagrange.view.CurveStroke;
 import lagrange.view.Geometry;
 import lagrange.view.Header;
-import lagrange.files.Json;
 import lagrange.view.NumberedDisk;
 import lagrange.view.Offscreen;
-
-import lagrange.sketch.Sketch;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 import processing.core.PGraphics;
 import processing.data.JSONObject;

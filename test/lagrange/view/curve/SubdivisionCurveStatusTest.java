@@ -1,14 +1,14 @@
 package lagrange.view.curve;
 
-import lagrange.window.Layout;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import lagrange.curve.SubdivisionCurve;
+import lagrange.sketch.Sketch;
 import lagrange.view.Header;
 import lagrange.view.Offscreen;
-import lagrange.sketch.Sketch;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 import processing.core.PGraphics;
 

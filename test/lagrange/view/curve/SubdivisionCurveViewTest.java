@@ -1,14 +1,13 @@
 package lagrange.view.curve;
 
-import lagrange.sketch.Pixels;
-import lagrange.window.Layout;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import lagrange.curve.SubdivisionCurve;
-import lagrange.view.Offscreen;
-
+import lagrange.sketch.Pixels;
 import lagrange.sketch.Sketch;
+import lagrange.view.Offscreen;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 import processing.core.PGraphics;
 import processing.data.JSONObject;

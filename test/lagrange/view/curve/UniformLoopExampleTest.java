@@ -1,6 +1,5 @@
 package lagrange.view.curve;
 
-import lagrange.window.Layout;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
@@ -12,6 +11,7 @@ import lagrange.Subdivision.Parametrization;
 import lagrange.curve.CurveSettings;
 import lagrange.curve.SubdivisionCurve;
 import lagrange.mode.Area;
+import lagrange.sketch.Sketch;
 import lagrange.view.CurveStroke;
 import lagrange.view.Geometry;
 import lagrange.view.Header;
@@ -19,8 +19,8 @@ import lagrange.view.NumberedDisk;
 import lagrange.view.Offscreen;
 import lagrange.view.Opener;
 import lagrange.view.OpenerTest;
-import lagrange.sketch.Sketch;
 import lagrange.view.View;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 
 /**

@@ -1,21 +1,20 @@
 package lagrange.view.plot;
 
-import lagrange.sketch.Pixels;
-import lagrange.window.Layout;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import lagrange.Neville;
+import lagrange.files.Json;
 import lagrange.plot.Explanation;
 import lagrange.plot.FunctionPlot;
+import lagrange.sketch.Pixels;
+import lagrange.sketch.Sketch;
 import lagrange.view.Header;
-import lagrange.files.Json;
 import lagrange.view.NumberedDisk;
 import lagrange.view.Offscreen;
-
-import lagrange.sketch.Sketch;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;

@@ -1,7 +1,5 @@
 package lagrange.view.plot;
 
-import lagrange.sketch.Pixels;
-import lagrange.window.Layout;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNull;
@@ -11,11 +9,12 @@ import lagrange.Neville;
 import lagrange.mode.Mode.Arrow;
 import lagrange.plot.FunctionPlot;
 import lagrange.plot.Pyramid;
+import lagrange.sketch.Pixels;
+import lagrange.sketch.Sketch;
 import lagrange.view.Header;
 import lagrange.view.NumberedDisk;
 import lagrange.view.Offscreen;
-
-import lagrange.sketch.Sketch;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;

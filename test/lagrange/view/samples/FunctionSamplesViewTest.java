@@ -1,7 +1,5 @@
 package lagrange.view.samples;
 
-import lagrange.sketch.Pixels;
-import lagrange.window.Layout;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -13,13 +11,14 @@ import lagrange.samples.SampledFunction;
 import lagrange.samples.SampledPolynomial;
 import lagrange.samples.SamplesFrame;
 import lagrange.samples.SamplesState;
+import lagrange.sketch.Pixels;
+import lagrange.sketch.Sketch;
 import lagrange.view.NumberedDisk;
 import lagrange.view.Offscreen;
 import lagrange.view.Opener;
 import lagrange.view.OpenerTest;
-
-import lagrange.sketch.Sketch;
 import lagrange.view.plot.FunctionPlotView;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
