@@ -10,8 +10,8 @@ final class Html {
     }
 
     /**
-     * The text with {@code & < > " '} as character references, fit for an element's content
-     * and for a quoted attribute value alike. O(length).
+     * The text with {@code & < > " '} and a carriage return as character references, fit for an
+     * element's content and for a quoted attribute value alike. O(length).
      */
     static String escape(String text) {
         StringBuilder out = new StringBuilder(text.length() + 16);
@@ -23,6 +23,9 @@ final class Html {
                 case '>' -> out.append("&gt;");
                 case '"' -> out.append("&quot;");
                 case '\'' -> out.append("&#39;");
+                // A raw CR is turned into LF (or, by some parsers, dropped) before the page sees it;
+                // a reference keeps it in the text as written.
+                case '\r' -> out.append("&#13;");
                 default -> out.append(c);
             }
         }

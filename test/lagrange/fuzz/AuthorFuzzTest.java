@@ -46,15 +46,15 @@ class AuthorFuzzTest {
         Document plain = Jsoup.parse(PageEntries.pageOf("T", "N", email.isEmpty() ? "" : linked ? "a@b" : "a b",
                 problem.isEmpty() ? "" : "P"));
         assertEquals(shape(plain), shape(page), "the page of " + author);
-        assertEquals(shown(title), page.selectFirst("h1").wholeText());
-        assertEquals(shown(name), page.selectFirst("p.name").wholeText());
-        assertEquals(shown(title + " \u2013 " + name), page.selectFirst("title").wholeText());
+        assertEquals(title, page.selectFirst("h1").wholeText());
+        assertEquals(name, page.selectFirst("p.name").wholeText());
+        assertEquals(title + " \u2013 " + name, page.selectFirst("title").wholeText());
         if (!email.isEmpty()) {
-            assertEquals(shown(email), page.selectFirst("p.email").wholeText());
+            assertEquals(email, page.selectFirst("p.email").wholeText());
             assertEquals(linked ? "mailto:" + email : "", page.select("p.email a").attr("href"));
         }
         if (!problem.isEmpty()) {
-            assertEquals(shown(problem), page.selectFirst("header p.problem").wholeText());
+            assertEquals(problem, page.selectFirst("header p.problem").wholeText());
         }
     }
 
@@ -69,10 +69,5 @@ class AuthorFuzzTest {
             shape.add(tag.toString());
         }
         return shape;
-    }
-
-    /** A text as a browser's parser hands it to the page: line breaks as LF, as HTML reads them. */
-    private static String shown(String text) {
-        return text.replace("\r\n", "\n").replace('\r', '\n');
     }
 }

@@ -2,9 +2,10 @@ package lagrange.page;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
+import org.jsoup.Jsoup;
 import org.junit.jupiter.api.Test;
 
-/** Every character HTML gives a meaning, as a character reference; every other as it is. */
+/** Every character HTML gives a meaning or changes, as a character reference; every other as it is. */
 class HtmlTest {
 
     @Test
@@ -17,6 +18,14 @@ class HtmlTest {
         String text = "Zoë Ångström: P(t) = (t1 - t)/(t1 - t0) P0, t* = 300 \u2013 \uD83D\uDE00\n";
         assertEquals(text, Html.escape(text));
         assertEquals("", Html.escape(""));
+    }
+
+    @Test
+    void keepsACarriageReturnAsWritten() {
+        String text = "Mallory\rt\r\n";
+        assertEquals("Mallory&#13;t&#13;\n", Html.escape(text));
+        assertEquals(text, Jsoup.parse("<h1>" + Html.escape(text) + "</h1>").selectFirst("h1").wholeText(),
+                "a raw CR would reach the page as LF or not at all");
     }
 
     @Test
