@@ -6,7 +6,8 @@ import lagrange.Neville;
  * Everything the pyramid shows at the probe's t*: Neville's tableau (the value of every run's
  * polynomial), the weight s of each blend, the Lagrange weights w_i(t*) and their sum, and the
  * texts the panel writes. Computed again only when the constraints or the probe changed: O(n^2),
- * as a probe that moves needs nothing else.
+ * as a probe that moves needs nothing else; each text is written again only when its number
+ * changed ({@link KeptTexts}), so that dragging one point writes only the entries that blend it.
  */
 public final class ProbeValues {
 
@@ -26,6 +27,11 @@ public final class ProbeValues {
     private String[] weightTexts;
     private String[] weightFractions;
     private String[] nodeTexts;
+    private final KeptTexts keptValues = new KeptTexts(ShortNumbers::decimal);
+    private final KeptTexts keptBlends = new KeptTexts(ShortNumbers::fractionOrDecimal);
+    private final KeptTexts keptWeights = new KeptTexts(ShortNumbers::decimal);
+    private final KeptTexts keptFractions = new KeptTexts(ShortNumbers::fraction);
+    private final KeptTexts keptNodes = new KeptTexts(ShortNumbers::decimal);
 
     ProbeValues(Constraints constraints, Probe probe) {
         this.constraints = constraints;
@@ -47,15 +53,20 @@ public final class ProbeValues {
         tableau = Neville.tableau(ts, constraints.usedYs(), t);
         weights = Neville.weights(ts, t);
         int n = ts.length;
+        for (KeptTexts kept : new KeptTexts[] {keptWeights, keptFractions, keptNodes}) {
+            kept.slots(n);
+        }
+        keptValues.slots(n * n); // entry (j, i) in slot j n + i
+        keptBlends.slots(n * n);
         weightSum = 0;
         weightTexts = new String[n];
         weightFractions = new String[n];
         nodeTexts = new String[n];
         for (int i = 0; i < n; i++) {
-            nodeTexts[i] = ShortNumbers.decimal(ts[i]);
+            nodeTexts[i] = keptNodes.text(i, ts[i]);
             weightSum += weights[i];
-            weightTexts[i] = ShortNumbers.decimal(weights[i]);
-            weightFractions[i] = ShortNumbers.fraction(weights[i]);
+            weightTexts[i] = keptWeights.text(i, weights[i]);
+            weightFractions[i] = keptFractions.text(i, weights[i]);
         }
         blends = new double[n][];
         valueTexts = new String[n][];
@@ -68,12 +79,41 @@ public final class ProbeValues {
             for (int i = 0; i < entries; i++) {
                 // row 0 blends nothing: its entries are the constraints' values themselves
                 blends[j][i] = j == 0 ? Double.NaN : (t - ts[i]) / (ts[i + j] - ts[i]);
-                valueTexts[j][i] = ShortNumbers.decimal(tableau[j][i]);
-                blendTexts[j][i] = j == 0 ? "" : ShortNumbers.fractionOrDecimal(blends[j][i]);
+                valueTexts[j][i] = keptValues.text(j * n + i, tableau[j][i]);
+                blendTexts[j][i] = j == 0 ? "" : keptBlends.text(j * n + i, blends[j][i]);
             }
         }
         computedAtEdits = constraints.edits();
         computedAtProbe = t;
+    }
+
+    /**
+     * Whether entry (j, i)'s value at t* is the one the computation before found, and so its
+     * text: dragging a point changes only the entries that blend it.
+     */
+    public boolean valueKept(int j, int i) {
+        return keptValues.kept(j * n() + i);
+    }
+
+    /** Whether entry (j, i)'s blend weight s (j >= 1) is the one before: t*, t_i and t_{i+j} stayed. */
+    public boolean blendKept(int j, int i) {
+        return keptBlends.kept(j * n() + i);
+    }
+
+    /** Whether constraint i's t is the one before. */
+    public boolean nodeKept(int i) {
+        return keptNodes.kept(i);
+    }
+
+    /** Whether every Lagrange weight at t*, and so its text and fraction and their sum, is the one before. */
+    public boolean weightsKept() {
+        return keptWeights.allKept(n()) && keptFractions.allKept(n());
+    }
+
+    /** How many texts the last computation wrote afresh, of its values, blends, weights and nodes. */
+    int textsWritten() {
+        return keptValues.written() + keptBlends.written() + keptWeights.written() + keptFractions.written()
+                + keptNodes.written();
     }
 
     /** The t* these values are at. */

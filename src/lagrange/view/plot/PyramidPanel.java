@@ -1,7 +1,6 @@
 package lagrange.view.plot;
 
 import lagrange.plot.ProbeValues;
-import lagrange.plot.Pyramid;
 import lagrange.plot.ShortNumbers;
 import lagrange.view.Panel;
 import lagrange.view.StillLayer;
@@ -27,9 +26,7 @@ public final class PyramidPanel implements Panel {
     static final int ROWS_BELOW = 3;
     static final float MARGIN = 6;
     static final float LINE = 13;
-    private static final float ROW_GAP = 3;
     private static final int BELOW_TEXT = 0xFF6A6A6A;
-    private static final int CELL_TINT_ALPHA = 0x38;
 
     private final ProbeValues values;
     private final int level;
@@ -43,18 +40,16 @@ public final class PyramidPanel implements Panel {
     private float linesWidth = Float.NaN;
     private int lines;
 
-    /** What a frame draws of the entries: the still part a layer may keep, or the part that changes with the values. */
-    private enum Part { STILL, VALUES }
-
     /** The pyramid of {@code values} with {@code level} chosen, at most {@code mostRows} rows of it. */
     PyramidPanel(ProbeValues values, int level, int methodColour, int mostRows) {
         this(values, level, methodColour, mostRows, null);
     }
 
     /**
-     * As above, the part that does not change with the values (the chosen level's tinted cells,
-     * and the entries' names when they have a line of their own) kept in {@code still} from
-     * frame to frame: a translucent rounded cell costs Java2D more than its text.
+     * As above, the part that a drag leaves alone (the chosen level's tinted cells, the entries'
+     * names when they have a line of their own, the texts whose numbers stayed) kept in
+     * {@code still} from frame to frame: a translucent rounded cell costs Java2D more than its
+     * text, and each text the browser's canvas draws costs it more than the numbers it shows.
      */
     PyramidPanel(ProbeValues values, int level, int methodColour, int mostRows, StillLayer still) {
         this(values, level, methodColour, mostRows, still, true);
@@ -74,11 +69,6 @@ public final class PyramidPanel implements Panel {
     @Override
     public Panel withoutWeights() {
         return new PyramidPanel(values, level, methodColour, mostRows, still, false);
-    }
-
-    /** The lowest row shown: rows lowest..lowest+rows-1 hold the chosen level and the one below. */
-    static int lowestRow(int n, int level, int rows) {
-        return Math.max(0, Math.min(level - rows / 2, n - rows));
     }
 
     private int rows() {
@@ -102,10 +92,12 @@ public final class PyramidPanel implements Panel {
         int most = 1;
         for (int j = 0; j < values.n(); j++) {
             for (int i = 0; i + j < values.n(); i++) {
-                if (g.textWidth(named(j, i)) > room || g.textWidth(below(j, i)) > room) {
+                String named = PyramidEntries.named(values, j, i);
+                String below = PyramidEntries.below(values, j, i);
+                if (g.textWidth(named) > room || g.textWidth(below) > room) {
                     return 3;
                 }
-                if (g.textWidth(named(j, i) + "  " + below(j, i)) > room) {
+                if (g.textWidth(named + "  " + below) > room) {
                     most = 2;
                 }
             }
@@ -113,32 +105,67 @@ public final class PyramidPanel implements Panel {
         return most;
     }
 
-    /** An entry's name and its value at t*. */
-    private String named(int j, int i) {
-        return Pyramid.name(j, i) + " " + values.valueText(j, i);
-    }
-
-    /** Under an entry: its blend weight s; in the bottom row, the constraint's t, so that every P_i is read with its t_i. */
-    private String below(int j, int i) {
-        return j > 0 ? "s " + values.blendText(j, i) : "t " + values.nodeText(i);
-    }
-
-    private static float rowHeight(int lines) {
-        return lines * LINE + ROW_GAP;
-    }
-
     /** A title of two lines, the rows shown, two lines of weights. */
     @Override
     public float height(Canvas g, float width) {
-        return MARGIN + 2 * LINE + rows() * rowHeight(cellLines(g, width)) + 2 * LINE + MARGIN;
+        return MARGIN + 2 * LINE + rows() * PyramidEntries.rowHeight(cellLines(g, width)) + 2 * LINE + MARGIN;
     }
 
+    /**
+     * The still part (see {@link PyramidEntries}; with the title and the weights while they are
+     * the ones before, as while a point is dragged up or down) copied from the layer, the rest
+     * drawn over it.
+     */
     @Override
     public void draw(Canvas g, float left, float top, float width) {
-        int lines = cellLines(g, width);
-        if (!drawStillLayer(g, left, top, width, lines)) {
-            entries(g, left, top, width, lines, Part.STILL);
+        PyramidEntries entries = new PyramidEntries(values, level, methodColour, rows(), cellLines(g, width));
+        boolean labelsKept = values.weightsKept();
+        if (!drawStillLayer(g, left, top, width, entries, labelsKept)) {
+            drawStill(g, left, top, width, entries, labelsKept);
         }
+        if (!labelsKept) {
+            labels(g, left, top, width);
+        }
+        entries.draw(g, left, top, width, PyramidEntries.Part.MOVING);
+    }
+
+    private void drawStill(Canvas g, float left, float top, float width, PyramidEntries entries, boolean labelsKept) {
+        entries.draw(g, left, top, width, PyramidEntries.Part.STILL);
+        if (labelsKept) {
+            labels(g, left, top, width);
+        }
+    }
+
+    /**
+     * The still part copied from the layer, drawn again first if any of what it shows changed;
+     * false where it cannot be copied (then it is drawn here, each frame).
+     */
+    private boolean drawStillLayer(Canvas g, float left, float top, float width, PyramidEntries entries,
+            boolean labelsKept) {
+        if (still == null) {
+            return false;
+        }
+        int lines = cellLines(g, width);
+        // all the still part is drawn from: the cells' places, shades and colours, the kept texts
+        Object[] key = {left, top, width, values.n(), level, rows(), lines, methodColour, weightsShown,
+            labelsKept ? labelNumbers() : null, entries.keptTexts()};
+        return still.draw(g, left, top, width, height(g, width), key,
+                layer -> drawStill(layer, left, top, width, entries, labelsKept));
+    }
+
+    /** What the title and the weights are written from, beyond the layout. */
+    private Object[] labelNumbers() {
+        int n = values.n();
+        String[] weights = new String[2 * n];
+        for (int i = 0; i < n; i++) {
+            weights[2 * i] = values.weightFraction(i);
+            weights[2 * i + 1] = values.weightText(i);
+        }
+        return new Object[] {values.t(), values.weightSum(), weights};
+    }
+
+    /** The title's two lines, and under the rows the weights (or, on a lesson page, that ENTER shows them). */
+    private void labels(Canvas g, float left, float top, float width) {
         int n = values.n();
         g.textFont(SMALL);
         g.fill(0);
@@ -147,10 +174,8 @@ public final class PyramidPanel implements Panel {
                 + level + " of " + (n - 1), width - 2 * MARGIN), left + MARGIN, top + MARGIN);
         g.text(TextFit.shorten(g, "s = (t* - ti) / (ti+j - ti); under each Pi its weight wi(t*), sum "
                 + ShortNumbers.decimal(values.weightSum()), width - 2 * MARGIN), left + MARGIN, top + MARGIN + LINE);
-
-        entries(g, left, top, width, lines, Part.VALUES);
         float slot = (width - 2 * MARGIN) / n;
-        float weightsTop = top + MARGIN + 2 * LINE + rows() * rowHeight(lines);
+        float weightsTop = top + MARGIN + 2 * LINE + rows() * PyramidEntries.rowHeight(cellLines(g, width));
         g.textAlign(Canvas.CENTER, Canvas.TOP);
         if (!weightsShown) {
             g.fill(BELOW_TEXT);
@@ -165,84 +190,5 @@ public final class PyramidPanel implements Panel {
             g.text(TextFit.shorten(g, ("w" + i + " " + values.weightFraction(i)).trim(), slot), x, weightsTop);
             g.text(TextFit.shorten(g, values.weightText(i), slot), x, weightsTop + LINE);
         }
-    }
-
-    /**
-     * The still part copied from the layer, drawn again first if any of what it shows changed;
-     * false where it cannot be copied (then it is drawn here, each frame).
-     */
-    private boolean drawStillLayer(Canvas g, float left, float top, float width, int lines) {
-        if (still == null) {
-            return false;
-        }
-        // all the still part is drawn from: the names and the cells' places, shades and colours
-        Object[] key = {left, top, width, values.n(), level, rows(), lines, methodColour};
-        return still.draw(g, left, top, width, height(g, width), key,
-                layer -> entries(layer, left, top, width, lines, Part.STILL));
-    }
-
-    /** The shown rows' entries, or their part {@code part}, the panel's corner at (left, top). */
-    private void entries(Canvas g, float left, float top, float width, int lines, Part part) {
-        int n = values.n();
-        float slot = (width - 2 * MARGIN) / n;
-        int rows = rows();
-        g.textFont(SMALL);
-        int lowest = lowestRow(n, level, rows);
-        int highest = lowest + rows - 1;
-        float rowsTop = top + MARGIN + 2 * LINE;
-        g.textAlign(Canvas.CENTER, Canvas.TOP);
-        for (int j = highest; j >= lowest; j--) {
-            float y = rowsTop + (highest - j) * rowHeight(lines);
-            for (int i = 0; i + j < n; i++) {
-                float x = left + MARGIN + slot * (i + j / 2f + 0.5f);
-                if (part == Part.STILL) {
-                    still(g, j, i, x, y, slot, lines, textColour(j, n), j == level);
-                } else {
-                    cell(g, j, i, x, y, slot, lines, textColour(j, n));
-                }
-            }
-        }
-    }
-
-    /** The apex in the polynomial's colour, the level below greyed as its curves are, the rest black. */
-    private int textColour(int j, int n) {
-        if (j == n - 1 && j != level) {
-            return methodColour;
-        }
-        return j == level - 1 ? BELOW_TEXT : 0xFF000000;
-    }
-
-    /** What of an entry does not change with the values: its tinted cell when chosen, and its name on a line of its own. */
-    private void still(Canvas g, int j, int i, float x, float y, float slot, int lines, int colour,
-            boolean chosen) {
-        if (chosen) {
-            int shade = PyramidCurves.shade(i);
-            g.stroke(shade);
-            g.strokeWeight(1.5f);
-            g.fill(shade & 0x00FFFFFF | CELL_TINT_ALPHA << 24);
-            g.rect(x - slot / 2 + 2, y - 1, slot - 4, lines * LINE + 1, 3);
-            g.noStroke();
-        }
-        if (lines == 3) {
-            g.fill(colour);
-            g.text(TextFit.shorten(g, Pyramid.name(j, i), slot - 4), x, y);
-        }
-    }
-
-    /**
-     * The rest of an entry, on one line or three: its name (unless on a line of its own), its
-     * value at t*, and what {@link #below} says.
-     */
-    private void cell(Canvas g, int j, int i, float x, float y, float slot, int lines, int colour) {
-        g.fill(colour);
-        if (lines < 3) {
-            g.text(lines == 1 ? named(j, i) + "  " + below(j, i) : named(j, i), x, y);
-            if (lines == 2) {
-                g.text(below(j, i), x, y + LINE);
-            }
-            return;
-        }
-        g.text(TextFit.shorten(g, values.valueText(j, i), slot - 4), x, y + LINE);
-        g.text(TextFit.shorten(g, below(j, i), slot - 4), x, y + 2 * LINE);
     }
 }
