@@ -19,8 +19,6 @@ public final class Author {
     static final String AUTHOR_FILE = "author.json";
     static final String PICTURE_FILE = "pic.jpg";
     static final String DEFAULT_TITLE = "Lagrange interpolation with Neville's algorithm";
-    /** The parser's message is cut to this many characters: its first line says what is wrong. */
-    private static final int PROBLEM_LENGTH = 80;
 
     final String title;
     final String name;
@@ -80,7 +78,7 @@ public final class Author {
             fields = author == null ? Map.of() : texts(author, "title", "name", "email");
         } catch (ReadProblem unreadable) {
             problem = "data/" + AUTHOR_FILE + " could not be read: "
-                    + shortened((unreadable.field().isEmpty() ? "it " : "") + unreadable.getMessage());
+                    + firstLine((unreadable.field().isEmpty() ? "it " : "") + unreadable.getMessage());
             System.err.println(problem);
         }
         authorProblem = problem;
@@ -120,10 +118,9 @@ public final class Author {
         return value == null ? fallback : Opener.shortened((String) value);
     }
 
-    private static String shortened(String message) {
-        String firstLine = message == null ? "no reason given" : message.strip().split("\\R", 2)[0];
-        return firstLine.length() <= PROBLEM_LENGTH ? firstLine
-                : firstLine.substring(0, PROBLEM_LENGTH - 1) + TextFit.ELLIPSIS;
+    /** The message's first line, whole: a refusal names a field and a place, and is never cut (issue 27, item 11). */
+    private static String firstLine(String message) {
+        return message == null ? "no reason given" : message.strip().split("\\R", 2)[0];
     }
 
     /**

@@ -41,7 +41,12 @@ public final class Frame {
 
     /** The panels of the column, top to bottom. */
     List<Panel> panels(Canvas g, Content content, boolean wide) {
-        List<Panel> panels = new ArrayList<>(content.lesson());
+        List<Panel> panels = new ArrayList<>();
+        Panel problem = header.problemPanel(g);
+        if (problem != null) { // first: what keeps the name off every picture until it is fixed
+            panels.add(problem);
+        }
+        panels.addAll(content.lesson());
         boolean answerWaits = content.lesson().stream().anyMatch(Panel::withholdsWeights);
         for (Panel panel : content.view().panels(wide)) {
             panels.add(answerWaits ? panel.withoutWeights() : panel);

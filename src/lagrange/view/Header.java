@@ -7,6 +7,7 @@ import lagrange.mode.Area;
 import lagrange.mode.Mode;
 import lagrange.window.Layout;
 import lagrange.draw.Canvas;
+import lagrange.draw.Face;
 
 /**
  * What every mode shows around its drawing: at the top the title, the author's name and picture,
@@ -38,6 +39,8 @@ public final class Header {
     static final int MAX_MESSAGE_LINES = 3;
     /** The help's lines: a mode's help has at most two. */
     private static final int HELP_LINES = 2;
+    /** The smallest size, in stage units, the refusal of author.json is read in beside the picture. */
+    static final float SMALLEST_PROBLEM = 11;
     /** Nearly opaque, so that a curve or path behind the text never crosses a word. */
     private static final int BAND_ALPHA = 235;
 
@@ -69,6 +72,20 @@ public final class Header {
                 height - BOTTOM_BAND - LINE - MESSAGE_GAP - margin);
     }
 
+    /**
+     * The refusal of author.json as a panel of the column, where its line beside the picture
+     * draws it smaller than {@link #SMALLEST_PROBLEM} units, too small to read from the back of
+     * a room; else null. The line still shows it whole, so that a picture always says it.
+     */
+    Panel problemPanel(Canvas g) {
+        if (author.authorProblem.isEmpty()) {
+            return null;
+        }
+        g.textFont(fonts.text);
+        Face fitted = TextFit.shrunk(g, fonts.text, author.authorProblem, lineWidth(g, 1));
+        return fitted.size() >= SMALLEST_PROBLEM ? null : new MessagePanel(author.authorProblem, fonts.text);
+    }
+
     /** The left edge of the picture's box in a window {@code width} wide. */
     static int pictureLeft(int width) {
         return width - MARGIN - PICTURE_WIDTH;
@@ -93,14 +110,11 @@ public final class Header {
         g.textFont(fonts.text);
         boolean broken = !author.authorProblem.isEmpty();
         g.fill(broken ? MESSAGE_COLOUR : 0xFF000000);
-        if (broken) {
-            g.text(TextFit.shorten(g, author.authorProblem, lineWidth(g, 1)), MARGIN, TOP_BASELINES[1]);
-        } else { // the whole name, the last name too, however long: smaller rather than cut
-            float width = lineWidth(g, 1);
-            TextFit.shrunk(g, fonts.text, author.name, width);
-            g.text(author.name, MARGIN, TOP_BASELINES[1]);
-            g.textFont(fonts.text);
-        }
+        // the whole name, the last name too, however long, and the whole refusal: smaller rather than cut
+        String nameLine = broken ? author.authorProblem : author.name;
+        TextFit.shrunk(g, fonts.text, nameLine, lineWidth(g, 1));
+        g.text(nameLine, MARGIN, TOP_BASELINES[1]);
+        g.textFont(fonts.text);
         g.fill(0);
         String line = lessonLine.isEmpty() ? modeLine(index, modes, mode.name()) : lessonLine;
         g.text(TextFit.shorten(g, line, lineWidth(g, 2)), MARGIN, TOP_BASELINES[2]);
