@@ -39,7 +39,7 @@ final class NevilleScheme implements Refinement.Round {
     public void insertMidpoints(double[][] curve, int step) {
         int edges = (curve.length - 1) / step;
         for (int e = 0; e < edges; e++) {
-            steps[e] = parameterStep(curve[e * step], curve[(e + 1) * step]);
+            steps[e] = step(parametrization, curve[e * step], curve[(e + 1) * step]);
         }
         for (int e = 0; e < edges; e++) {
             // The neighbours are points first..last of this round: e-1..e+2, clipped at the ends.
@@ -79,7 +79,8 @@ final class NevilleScheme implements Refinement.Round {
         }
     }
 
-    private double parameterStep(double[] a, double[] b) {
+    /** The parameter step of the edge from a to b: 1, its length, or the square root of its length. */
+    static double step(Parametrization parametrization, double[] a, double[] b) {
         switch (parametrization) {
             case UNIFORM:
                 return 1;

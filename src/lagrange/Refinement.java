@@ -107,7 +107,7 @@ final class Refinement {
     }
 
     /** Coordinates compared with ==, so that 0.0 and -0.0 are one place. */
-    private static boolean samePlace(double[] a, double[] b) {
+    static boolean samePlace(double[] a, double[] b) {
         for (int d = 0; d < a.length; d++) {
             if (a[d] != b[d]) {
                 return false;
@@ -118,11 +118,25 @@ final class Refinement {
 
     /** Checks the points and copies them, leaving out each point equal to the one before it. */
     private static double[][] copyMergingRepeats(double[][] points) {
+        requirePoints(points);
+        double[][] kept = new double[points.length][];
+        int count = 0;
+        for (double[] point : points) {
+            if (count == 0 || !samePlace(kept[count - 1], point)) {
+                kept[count++] = point.clone();
+            }
+        }
+        return java.util.Arrays.copyOf(kept, count);
+    }
+
+    /**
+     * Checks that there are points, each with finite coordinates, all of one dimension of at
+     * least 1; the message names the first point and coordinate that is not.
+     */
+    static void requirePoints(double[][] points) {
         if (points == null) {
             throw new IllegalArgumentException("points is null");
         }
-        double[][] kept = new double[points.length][];
-        int count = 0;
         for (int i = 0; i < points.length; i++) {
             double[] point = points[i];
             if (point == null) {
@@ -140,10 +154,6 @@ final class Refinement {
             for (int d = 0; d < point.length; d++) {
                 Validation.requireFinite(point[d], "point " + i + ", coordinate " + d);
             }
-            if (count == 0 || !samePlace(kept[count - 1], point)) {
-                kept[count++] = point.clone();
-            }
         }
-        return java.util.Arrays.copyOf(kept, count);
     }
 }

@@ -231,4 +231,9 @@ public final class SubdivisionCurve implements Mode {
     public int levels() {
         return levels;
     }
+
+    /** The t-value of each clicked point, with the lecture curve's t-values (chordal unless changed): O(m). */
+    public double[] tValues() {
+        return lagrange.TValues.of(points.toArray(new double[0][]), settings.parametrization());
+    }
 }

@@ -12,7 +12,9 @@ import lagrange.view.Geometry;
 import lagrange.view.Header;
 import lagrange.view.NumberedDisk;
 import lagrange.view.curve.SubdivisionCurveView;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
+import processing.data.JSONArray;
 import processing.data.JSONObject;
 
 /** The curve mode's three curves in the real window: keys 'u', 'j', ']', 'g', then a snap. */
@@ -26,8 +28,9 @@ class CurveSchemesWindowTest {
     void sixClicksAndTheSchemeKeysSnapThreeCurvesInTheirColours() throws Exception {
         try (RealWindow window = new RealWindow()) {
             window.key("Tab");
+            Layout layout = RealWindow.curveLayout(Sketch.SIZE, Sketch.SIZE);
             for (int[] click : CLICKS) {
-                window.click(click[0], click[1]);
+                window.clickOnStage(layout, click[0], click[1]);
             }
             window.key("u");
             window.key("j");
@@ -46,8 +49,9 @@ class CurveSchemesWindowTest {
 
             // the same curves, from a model given the same points and keys
             SubdivisionCurve model = new SubdivisionCurve(Header.freeArea(Sketch.SIZE, Sketch.SIZE, NumberedDisk.DIAMETER / 2));
-            for (int[] c : CLICKS) {
-                model.press(c[0], c[1]);
+            JSONArray clicked = data.getJSONArray("points"); // where the clicks landed, to half a pixel
+            for (int i = 0; i < clicked.size(); i++) {
+                model.press(clicked.getJSONObject(i).getDouble("x"), clicked.getJSONObject(i).getDouble("y"));
                 model.release();
             }
             for (char key : "uj]g".toCharArray()) {

@@ -16,7 +16,11 @@ import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
+import lagrange.curve.SubdivisionCurve;
 import lagrange.view.Header;
+import lagrange.view.Offscreen;
+import lagrange.view.curve.SubdivisionCurveView;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Assumptions;
 import processing.data.JSONObject;
 
@@ -92,6 +96,20 @@ final class RealWindow implements AutoCloseable {
         pause();
         xdotool("mouseup", "1");
         pause();
+    }
+
+    /**
+     * A press and release at stage point (x, y) of a window laid out as {@code layout}: at the
+     * window pixel nearest to it, so that the sketch gets it to within half a pixel.
+     */
+    void clickOnStage(Layout layout, double x, double y) throws IOException, InterruptedException {
+        click((int) Math.round(layout.stageX() + layout.scale() * x), (int) Math.round(layout.stageY() + layout.scale() * y));
+    }
+
+    /** Where the curve mode's stage lies in a window of this size: its band keeps one height (issue 27, item 3). */
+    static Layout curveLayout(int width, int height) {
+        return Offscreen.layout(new SubdivisionCurveView(new SubdivisionCurve(Layout.STAGE, Layout.STAGE), Offscreen.FONTS),
+                width, height);
     }
 
     /** Press at (x0, y0), move in steps to (x1, y1), release. */

@@ -1,6 +1,7 @@
 package lagrange.sketch;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import lagrange.window.Layout;
@@ -53,7 +54,10 @@ class StageWindowTest {
             BufferedImage again = RealWindow.image(window.awaitPicture("P001.jpg"));
             assertEquals(900, again.getWidth());
             assertEquals(900, again.getHeight());
-            assertEquals(1.5, resized.getJSONObject("view").getDouble("scale"), 1e-12, "a square window of 900: 900 / 600");
+            Layout square = RealWindow.curveLayout(900, 900);
+            assertTrue(square.hasColumn() && square.scale() < 1.5, "the curve mode's legend keeps its band below the stage");
+            assertEquals(square.scale(), resized.getJSONObject("view").getDouble("scale"), 1e-12,
+                    "a square window of 900: (900 less the legend's band) / 600");
             assertEquals(points.toString(), resized.getJSONArray("points").toString(), "the points stay in stage units");
         }
     }

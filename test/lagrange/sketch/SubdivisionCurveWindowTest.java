@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.awt.image.BufferedImage;
 import lagrange.Subdivision;
 import lagrange.view.curve.SubdivisionCurveView;
+import lagrange.window.Layout;
 import org.junit.jupiter.api.Test;
 import processing.data.JSONArray;
 import processing.data.JSONObject;
@@ -18,8 +19,9 @@ class SubdivisionCurveWindowTest {
     void fiveClicksAndTwoMoreRoundsSnapASmoothCurveThroughTheClicks() throws Exception {
         try (RealWindow window = new RealWindow()) {
             window.key("Tab");
+            Layout layout = RealWindow.curveLayout(Sketch.SIZE, Sketch.SIZE);
             for (int[] click : CLICKS) {
-                window.click(click[0], click[1]);
+                window.clickOnStage(layout, click[0], click[1]);
             }
             window.key("shift+r");
             window.key("shift+r");
@@ -34,16 +36,16 @@ class SubdivisionCurveWindowTest {
             for (int i = 0; i < clicked.length; i++) {
                 JSONObject p = points.getJSONObject(i);
                 clicked[i] = new double[] {p.getDouble("x"), p.getDouble("y")};
-                assertEquals(CLICKS[i][0], clicked[i][0]);
-                assertEquals(CLICKS[i][1], clicked[i][1]);
+                // the nearest window pixel: within half a pixel, in stage units
+                assertEquals(CLICKS[i][0], clicked[i][0], 0.5 / layout.scale());
+                assertEquals(CLICKS[i][1], clicked[i][1], 0.5 / layout.scale());
             }
             // the refined curve is drawn where Subdivision puts it: check points between the clicks
             double[][] refined = Subdivision.refine(clicked, 5);
             int checked = 0;
             for (int k = 16; k < refined.length; k += 32) {
-                int x = (int) Math.round(refined[k][0]);
-                int y = (int) Math.round(refined[k][1]);
-                assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), x, y, 2,
+                int[] at = RealWindow.inPicture(data, refined[k][0], refined[k][1]);
+                assertTrue(Pixels.near(image::getRGB, image.getWidth(), image.getHeight(), at[0], at[1], 2,
                         SubdivisionCurveView.CURVE_COLOUR, Pixels.TOLERANCE), "curve at refined point " + k);
                 checked++;
             }

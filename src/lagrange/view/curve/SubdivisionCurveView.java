@@ -1,5 +1,6 @@
 package lagrange.view.curve;
 
+import java.util.ArrayList;
 import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
@@ -18,8 +19,6 @@ import lagrange.view.Panel;
 import lagrange.view.PressLayer;
 import lagrange.view.View;
 import lagrange.draw.Canvas;
-import java.util.ArrayList;
-import java.util.List;
 import lagrange.files.JsonObject;
 
 /**
@@ -102,17 +101,17 @@ public final class SubdivisionCurveView implements View {
     }
 
     /**
-     * The legend, once there is a curve: beside the stage always, below it only when two or more
-     * curves are shown, as one curve needs no name there and the band would take the drawing's room.
+     * Below the stage, the legend, always and as high as with every curve on, so that turning a
+     * curve on or off never moves the stage (issue 27, item 3). Beside it, where there is room,
+     * the legend of the curves shown and the t-values of the points (issue 27, item 4).
      */
     @Override
     public List<Panel> panels(boolean beside) {
-        CurveSettings settings = curve.settings();
-        boolean several = CurveLegend.labels(settings).size() > 1;
-        if (curve.size() < 2 || !beside && !several) {
-            return List.of();
+        CurveLegend legend = new CurveLegend(curve.settings(), SubdivisionCurveView::colour, fonts.text, !beside);
+        if (!beside || curve.size() == 0) {
+            return List.of(legend);
         }
-        return List.of(new CurveLegend(settings, SubdivisionCurveView::colour, fonts.text));
+        return List.of(legend, new TValuesPanel(curve.tValues(), curve.settings().parametrization(), fonts.text));
     }
 
     /**

@@ -181,13 +181,18 @@ class SubdivisionCurveSchemesViewTest {
             PGraphics g = Offscreen.frame(view, window[0], window[1]);
             lagrange.window.Layout layout = Offscreen.layout(view, window[0], window[1]);
             Scheme[] order = Scheme.values();
+            float inner = (float) layout.columnWidth() - 2 * Column.GAP;
+            int columns = CurveLegend.columns(inner);
+            assertEquals(window[0] == 600 ? 2 : 1, columns, "two entries a row below the stage, one beside it");
+            double entry = inner / columns;
             for (int line = 0; line < order.length; line++) {
                 int colour = SubdivisionCurveView.colour(order[line]);
-                double columnY = Column.GAP + CurveLegend.LINE * line + CurveLegend.LINE / 2.0 + 3;
+                double columnY = Column.GAP + CurveLegend.LINE * (line / columns) + CurveLegend.LINE / 2.0 + 3;
                 int y = (int) Math.round(layout.columnY() + layout.columnScale() * columnY);
-                int left = (int) layout.columnX();
-                int right = (int) (layout.columnX() + layout.columnScale() * layout.columnWidth());
-                assertTrue(colourInRow(g, y, left, right, colour) > 20, "legend line " + line + " in the colour of "
+                double cell = Column.GAP + entry * (line % columns);
+                int left = (int) (layout.columnX() + layout.columnScale() * cell);
+                int right = (int) (layout.columnX() + layout.columnScale() * (cell + entry));
+                assertTrue(colourInRow(g, y, left, right, colour) > 20, "legend entry " + line + " in the colour of "
                         + order[line] + " in a window of " + window[0] + " x " + window[1]);
             }
         }
@@ -198,15 +203,6 @@ class SubdivisionCurveSchemesViewTest {
                 CurveLegend.labels(curve.settings()));
         curve.key(']', 0, 0);
         assertEquals("J-spline s = 1.25", CurveLegend.label(Scheme.J_SPLINE, curve.settings()), "no name");
-    }
-
-    @Test
-    void withFewerThanTwoPointsThereIsNoLegend() {
-        SubdivisionCurve curve = curveThrough(new int[][] {{100, 400}}, "jg");
-        assertEquals(java.util.List.of(), new SubdivisionCurveView(curve, Offscreen.FONTS).panels(true));
-        curve.press(300, 300);
-        curve.release();
-        assertEquals(1, new SubdivisionCurveView(curve, Offscreen.FONTS).panels(true).size(), "two points: a legend");
     }
 
     private static int colourInRows(PGraphics g, int fromY, int toY, int colour) {
