@@ -109,6 +109,11 @@ public final class Author {
                 throw new ReadProblem(field, "must be text in quotes, not " + Json.kind(value));
             }
         }
+        // a name is drawn whole on every picture, the LAST name too: one too long for that is refused, never cut
+        if (object.get("name") instanceof String name && name.length() > Opener.MAX_MESSAGE) {
+            throw new ReadProblem("name", "is " + name.length() + " characters long: at most " + Opener.MAX_MESSAGE
+                    + " fit whole on a picture");
+        }
         return object;
     }
 

@@ -88,10 +88,15 @@ class HeaderTest {
     }
 
     @Test
-    void aLongNameIsCutOnceAndATooLongOneRefusedByItsBound() throws Exception {
-        Files.writeString(data.resolve(Header.AUTHOR_FILE), "{\"name\": \"" + "Ada ".repeat(2000) + "\"}");
-        Header header = header();
-        assertEquals(Opener.MAX_MESSAGE, header.author.name.length());
+    void aNameTooLongToStandWholeIsRefusedNotCutAndATooLongTextByTheFilesBound() throws Exception {
+        String name = "Ada ".repeat(50).strip();
+        Files.writeString(data.resolve(Header.AUTHOR_FILE), "{\"name\": \"" + name + "\"}");
+        assertEquals(name, header().author.name, "199 characters: whole");
+        Files.writeString(data.resolve(Header.AUTHOR_FILE), "{\"name\": \"" + name + " Lovelace\"}");
+        Console.Said<Header> refused = Console.capture(this::header);
+        assertEquals("data/author.json could not be read: name is 208 characters long: at most 200 fit whole on a picture",
+                refused.value().author.authorProblem);
+        assertTrue(refused.value().author.name.contains("data/author.json"), "no name shown but the one that says where to put it");
         Files.writeString(data.resolve(Header.AUTHOR_FILE), "{\"name\": \"" + "Ada ".repeat(3000) + "\"}");
         Console.Said<Header> said = Console.capture(this::header);
         assertTrue(said.value().author.authorProblem.startsWith(
