@@ -16,18 +16,7 @@ class ProbeLabelClearTest {
     private static void check(String scene, Frame.Content content, List<String> problems) {
         for (int[] size : new int[][] {{600, 600}, {1920, 1080}}) {
             DrawnScene drawn = DrawnScene.of(content, size[0], size[1]);
-            List<DrawnScene.Text> labels = drawn.textsWith("t* = ");
-            for (DrawnScene.Text label : labels) {
-                if (!label.text().startsWith("t* = ")) {
-                    continue; // the pyramid's title, in the column
-                }
-                for (DrawnScene.Disk disk : drawn.disks) {
-                    if (label.overlaps(disk.left(), disk.top(), disk.right(), disk.bottom())) {
-                        problems.add(scene + " at " + size[0] + " x " + size[1] + ": a disk at (" + disk.left() + ", "
-                                + disk.top() + ") on \"" + label.text() + "\"");
-                    }
-                }
-            }
+            problems.addAll(TextRules.probeLabelClear(scene + " at " + size[0] + " x " + size[1], drawn.texts, drawn.disks));
         }
     }
 
