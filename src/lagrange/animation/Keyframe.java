@@ -128,6 +128,11 @@ public record Keyframe(double time, double x, double y, double radius,
         return new Keyframe(time, x, y, radius, red, green, blue, newAngle);
     }
 
+    /** The orientation in degrees, as the window shows it ('a' turns 15), clockwise on the screen. */
+    public double degrees() {
+        return Math.toDegrees(angle);
+    }
+
     /** Whether (px, py) lies on the disk (its border included). */
     public boolean contains(double px, double py) {
         return Math.hypot(px - x, py - y) <= radius;

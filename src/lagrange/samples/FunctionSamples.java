@@ -159,7 +159,7 @@ public final class FunctionSamples implements Mode {
      * Three significant digits, with an exponent below 0.001 and from 100,000: "1.92", "0.0150",
      * "29.9", "1235", "2.49e-7", "3.10e5"; values are errors and sums of magnitudes, never negative.
      */
-    static String figure(double value) {
+    public static String figure(double value) {
         if (value != 0 && (value < 1e-3 || value >= 1e5)) {
             return Decimals.scientific(value, 2).replace("e+0", "e").replace("e-0", "e-").replace("e+", "e");
         }
@@ -202,6 +202,15 @@ public final class FunctionSamples implements Mode {
             throw new IllegalArgumentException("no sample " + i + " of " + n);
         }
         return offsets[i];
+    }
+
+    /** How many samples are off f, dragged. */
+    public int dragged() {
+        int dragged = 0;
+        for (int i = 0; i < n; i++) {
+            dragged += offsets[i] != 0 ? 1 : 0;
+        }
+        return dragged;
     }
 
     /** Whether some sample is off f. */

@@ -16,6 +16,7 @@ public final class SampledPolynomial {
     private final double[] curve;
     private final double[] errors;
     private final double maxError;
+    private final double maxErrorX;
     private final double lebesgue;
 
     /**
@@ -34,11 +35,16 @@ public final class SampledPolynomial {
         Neville.sample(method, this.nodes, data, xs, curve);
         errors = new double[xs.length];
         double largest = 0;
+        double where = xs.length > 0 ? xs[0] : Double.NaN;
         for (int k = 0; k < xs.length; k++) {
             errors[k] = Math.abs(curve[k] - f.at(xs[k]));
+            if (errors[k] > largest) {
+                where = xs[k];
+            }
             largest = Math.max(largest, errors[k]);
         }
         maxError = largest;
+        maxErrorX = where;
         this.lebesgue = lebesgue;
     }
 
@@ -85,6 +91,11 @@ public final class SampledPolynomial {
     /** The largest error over the columns, in f's units. */
     public double maxError() {
         return maxError;
+    }
+
+    /** The x of the column where the error is largest (the leftmost of equal ones), in f's units. */
+    public double maxErrorX() {
+        return maxErrorX;
     }
 
     /** The nodes' Lebesgue constant over the columns. */

@@ -8,8 +8,9 @@ import lagrange.draw.Canvas;
 /**
  * One frame of the window, as the window and the tests draw it: the stage (the mode's
  * view and the header, in stage units, scaled into the window and clipped to it) and the column
- * of panels beside or below it. What goes into the column is decided here: the view's panels,
- * the lesson's, and in a wide window any message longer than the stage's one message line.
+ * of panels beside or below it. What goes into the column is decided here: the view's panels
+ * (unless hidden beside the stage), the lesson's, and in a wide window any message longer than
+ * the stage's one message line.
  */
 public final class Frame {
 
@@ -29,22 +30,35 @@ public final class Frame {
     }
 
     /**
-     * What one frame shows: the view of mode {@code index} of {@code modes}, the messages, and in
-     * a lesson its panels and its header line ("" when none).
+     * What one frame shows: the view of mode {@code index} of {@code modes}, the messages, in a
+     * lesson its panels and its header line ("" when none), and whether 'h' hid the mode's
+     * panels from a wide window's column.
      */
-    public record Content(View view, int index, int modes, String messages, List<Panel> lesson, String lessonLine) {
+    public record Content(View view, int index, int modes, String messages, List<Panel> lesson, String lessonLine,
+            boolean modePanelsHidden) {
+
+        public Content(View view, int index, int modes, String messages, List<Panel> lesson, String lessonLine) {
+            this(view, index, modes, messages, lesson, lessonLine, false);
+        }
 
         Content(View view, int index, int modes, String messages, List<Panel> lesson) {
             this(view, index, modes, messages, lesson, "");
         }
     }
 
-    /** The panels of the column, top to bottom. */
+    /**
+     * The panels of the column, top to bottom: the lesson's, the mode's (beside the stage, unless
+     * 'h' hid them: then the line that says how to show them again), and a long message.
+     */
     List<Panel> panels(Canvas g, Content content, boolean wide) {
         List<Panel> panels = new ArrayList<>(content.lesson());
         boolean answerWaits = content.lesson().stream().anyMatch(Panel::withholdsWeights);
-        for (Panel panel : content.view().panels(wide)) {
-            panels.add(answerWaits ? panel.withoutWeights() : panel);
+        if (wide && content.modePanelsHidden()) {
+            panels.add(new HiddenPanelsHint(fonts.text));
+        } else {
+            for (Panel panel : content.view().panels(wide)) {
+                panels.add(answerWaits ? panel.withoutWeights() : panel);
+            }
         }
         if (wide && !stageMessage(g, content)) {
             panels.add(new MessagePanel(content.messages(), fonts.text));

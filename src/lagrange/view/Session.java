@@ -23,7 +23,8 @@ import lagrange.window.Layout;
  * plain numbers in its canvas's pixels and each key as a {@link Key}, and draws a frame when it
  * asks; what only a shell can do (save a picture, write the project page, pick a file) it does
  * itself. TAB goes to the next mode; 'p' snaps the next frame, drawn without the sketch's notice
- * so that no picture shows an earlier snap's; 'l' starts or leaves the lesson.
+ * so that no picture shows an earlier snap's; 'l' starts or leaves the lesson; 'h' hides or shows
+ * the mode's panels beside the stage ({@link ModePanelsToggle}).
  */
 public final class Session {
 
@@ -45,6 +46,7 @@ public final class Session {
     /** What the last opened file is (or why it did not open): shown until the next press or key. */
     private String opening = "";
     private boolean snapRequested;
+    private final ModePanelsToggle modePanels = new ModePanelsToggle();
     private long lastMillis = -1;
     private boolean pressed;
     private double pointerX;
@@ -82,7 +84,7 @@ public final class Session {
         mode().advance(lastMillis < 0 ? 0 : (millis - lastMillis) / 1000.0); // the real clock, whatever the frame rate
         lastMillis = millis;
         Frame.Content content = new Frame.Content(views.get(current), current, views.size(), messages(millis),
-                lesson.panels(mode()), lesson.line());
+                lesson.panels(mode()), lesson.line(), modePanels.hidden());
         if (!pressed || layout.width() != canvas.width() || layout.height() != canvas.height()) {
             layout = frame.layout(canvas, content);
         }
@@ -152,6 +154,8 @@ public final class Session {
             current = (current + 1) % views.size();
         } else if (key == 'p' || key == 'P') {
             snapRequested = true;
+        } else if (key == 'h' || key == 'H') {
+            opening = modePanels.toggle(layout.wide());
         } else if (key != Key.CODED) {
             mode().key(key, layout.stageX(pointerX), layout.stageY(pointerY));
         } else if (arrow(typed.keyCode()) != null) {

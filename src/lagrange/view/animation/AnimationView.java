@@ -1,28 +1,28 @@
 package lagrange.view.animation;
 
+import java.util.ArrayList;
 import java.util.List;
 import lagrange.animation.AnimationModel;
 import lagrange.animation.AnimationStatus;
 import lagrange.animation.Keyframe;
 import lagrange.animation.PathSamples;
 import lagrange.animation.Timeline;
+import lagrange.draw.Canvas;
+import lagrange.files.JsonObject;
 import lagrange.files.SnapshotReader;
 import lagrange.mode.Area;
 import lagrange.mode.Mode;
 import lagrange.view.Fonts;
 import lagrange.view.Header;
 import lagrange.view.NumberedDisk;
+import lagrange.view.Panel;
 import lagrange.view.View;
 import lagrange.window.Layout;
-import lagrange.draw.Canvas;
-import java.util.ArrayList;
-import java.util.List;
-import lagrange.files.JsonObject;
 
 /**
  * Draws the animation: the faint path, each keyframe as a pale disk in its own size, colour and
  * orientation, the animated disk at the current time, every keyframe's number over all of them,
- * and the timeline ({@link TimelineView}) on a band of its own.
+ * and the timeline ({@link TimelineView}) on a band of its own; beside it, the keyframes' table.
  */
 public final class AnimationView implements View {
 
@@ -116,6 +116,12 @@ public final class AnimationView implements View {
         float sin = (float) Math.sin(k.angle());
         float end = Math.max(r, NUMBER_CLEARANCE + SHORTEST_MARK);
         g.line(x + NUMBER_CLEARANCE * cos, y + NUMBER_CLEARANCE * sin, x + end * cos, y + end * sin);
+    }
+
+    /** Beside the stage, the keyframes' table ({@link KeyframesPanel}); below it, nothing: the stage keeps its height. */
+    @Override
+    public List<Panel> panels(boolean beside) {
+        return beside ? List.of(new KeyframesPanel(animation, fonts)) : List.of();
     }
 
     @Override

@@ -132,7 +132,12 @@ public final class FunctionPlotView implements View, StillLayer.Parts {
         }
     }
 
-    /** The explanation's panel ('e'), and Neville's pyramid at t* when it is shown and there is a polynomial: all its rows beside the stage, a few below it. */
+    /**
+     * The explanation's panel ('e'), and Neville's pyramid at t* when it is shown and there is a
+     * polynomial: all its rows beside the stage, a few below it. Beside the stage, where a column
+     * stands whether or not the pyramid is on, the pyramid's place is not left empty: the
+     * weights at t* stand there ({@link ProbeWeightsPanel}).
+     */
     @Override
     public List<Panel> panels(boolean beside) {
         List<Panel> panels = new ArrayList<>();
@@ -144,6 +149,8 @@ public final class FunctionPlotView implements View, StillLayer.Parts {
         if (pyramid.isShown() && pyramid.hasPolynomial()) {
             panels.add(new PyramidPanel(pyramid.atProbe(), pyramid.level(), colour(plot.method()),
                     beside ? PyramidPanel.ROWS_BESIDE : PyramidPanel.ROWS_BELOW, pyramidCells));
+        } else if (beside) {
+            panels.add(new ProbeWeightsPanel(plot, fonts, colour(plot.method())));
         }
         return panels;
     }

@@ -12,6 +12,7 @@ import lagrange.samples.SampledPolynomial;
 import lagrange.samples.SamplesFrame;
 import lagrange.view.Fonts;
 import lagrange.view.NumberedDisk;
+import lagrange.view.Panel;
 import lagrange.view.View;
 import lagrange.view.plot.FunctionPlotView;
 
@@ -19,7 +20,7 @@ import lagrange.view.plot.FunctionPlotView;
  * Draws the function-samples mode: f faint over [-1, 1], the samples as disks, the polynomial
  * through them (green iterative, red recursive, as in the function plot), and under it the
  * error |P - f| on a log scale; both panels with axes labelled in f's units, and everything
- * clipped to its panel.
+ * clipped to its panel; beside it, the figures ({@link SamplesFiguresPanel}).
  */
 public final class FunctionSamplesView implements View {
 
@@ -111,6 +112,12 @@ public final class FunctionSamplesView implements View {
             g.fill(255);
             g.ellipse(x, y, SAMPLE_DIAMETER, SAMPLE_DIAMETER);
         }
+    }
+
+    /** Beside the stage, the figures ({@link SamplesFiguresPanel}); below it, nothing: the status line has them. */
+    @Override
+    public List<Panel> panels(boolean beside) {
+        return beside ? List.of(new SamplesFiguresPanel(samples, fonts)) : List.of();
     }
 
     @Override
