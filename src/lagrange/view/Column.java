@@ -23,7 +23,7 @@ public final class Column {
     /** Below the stage, a wide window has the room: the column then stands beside the drawing, as high as it. */
     static final String MORE_BELOW = "More below: a wider window shows the whole column";
     /** Beside the stage the column is as high as it gets: fewer panels give it room. */
-    static final String MORE_BESIDE = "More below: hide a panel (e, v) to see the rest";
+    static final String MORE_BESIDE = "More below: hide a panel (e, v, h) to see the rest";
 
     private Column() {
     }

@@ -17,7 +17,7 @@ class ModePanelsWindowTest {
 
     /** A text of each mode's panel, in mode order; the curve mode's legend is another's to test. */
     private static final String PLOT = "P(t*) = \u03a3 wi(t*) Pi = ";
-    private static final String KEYFRAMES = "2 keyframes, global blend";
+    private static final String KEYFRAMES = "2 keyframes: global polynomial";
     private static final String SAMPLES = "max |P(x) - f(x)| = 1.92 at x = ";
     private static final String HINT = "h: show the mode";
 

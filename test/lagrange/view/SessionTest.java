@@ -121,4 +121,49 @@ class SessionTest {
         session.key(Key.typed('l'));
         assertFalse(session.inLesson());
     }
+
+    /** The texts a frame of this size draws in its column, beside or below the stage. */
+    private List<String> columnTexts(int width, int height, long millis) {
+        DrawnScene drawn = new DrawnScene(width, height);
+        session.draw(drawn, millis);
+        double top = session.layout().wide() ? 0 : session.layout().columnY();
+        double left = session.layout().wide() ? session.layout().columnX() : 0;
+        return drawn.texts.stream().filter(t -> t.left() >= left && t.top() >= top).map(DrawnScene.Text::text).toList();
+    }
+
+    @Test
+    void hHidesTheModesPanelsBesideTheStageAndShowsThemAgain() {
+        assertTrue(columnTexts(1280, 720, 0).stream().anyMatch(t -> t.startsWith("Lagrange's form")), "shown at first");
+        assertTrue(session.key(Key.typed('h')), "h is the session's, in every mode");
+        List<String> hidden = columnTexts(1280, 720, 16);
+        assertEquals(List.of(HiddenPanelsHint.TEXT), hidden, "the column says how to bring them back");
+        session.key(Key.typed(Key.TAB));
+        session.key(Key.typed(Key.TAB)); // the animation: hidden still, as 'h' is no mode's
+        assertEquals(List.of(HiddenPanelsHint.TEXT), columnTexts(1280, 720, 32));
+        session.key(Key.typed('H'));
+        assertTrue(columnTexts(1280, 720, 48).contains("No keyframes yet"), "H shows them again, as h");
+    }
+
+    @Test
+    void inASquareWindowHSaysWhyItDoesNothing() {
+        session.key(Key.typed('v'));
+        List<String> band = columnTexts(600, 600, 0);
+        session.key(Key.typed('h'));
+        assertTrue(session.messages(16).contains(ModePanelsToggle.NARROW_WINDOW), session.messages(16));
+        assertEquals(band, columnTexts(600, 600, 16), "the band below the stage is as it was");
+        assertTrue(columnTexts(1280, 720, 32).stream().anyMatch(t -> t.startsWith("Neville's pyramid")),
+                "a window made wide later shows the panels: h changed nothing");
+    }
+
+    @Test
+    void inTheLessonHHidesTheModesPanelsAndNotTheCaption() {
+        session.key(Key.typed('l'));
+        List<String> shown = columnTexts(1280, 720, 0);
+        session.key(Key.typed('h'));
+        List<String> hidden = columnTexts(1280, 720, 16);
+        assertTrue(session.inLesson(), "h leaves the lesson on");
+        assertTrue(hidden.contains(HiddenPanelsHint.TEXT));
+        assertTrue(hidden.size() > 1 && shown.containsAll(hidden.subList(0, hidden.size() - 1)), "the caption stays: " + hidden);
+        assertTrue(shown.size() > hidden.size(), "the samples' figures went: " + shown);
+    }
 }

@@ -4,6 +4,7 @@ import java.util.List;
 import lagrange.animation.AnimationModel;
 import lagrange.animation.AnimationStatus;
 import lagrange.animation.Keyframe;
+import lagrange.animation.KeyframeBlend;
 import lagrange.draw.Canvas;
 import lagrange.mode.Decimals;
 import lagrange.mode.Words;
@@ -25,6 +26,8 @@ final class KeyframesPanel implements Panel {
     static final float MARGIN = 6;
     static final float TITLE_LINE = 20;
     static final float LINE = 17;
+    /** A keyframe's row: a line with room under its descenders for the red rule of the current time. */
+    static final float ROW = 19;
     static final int NOTE_COLOUR = 0xFF6A6A6A;
     static final float SWATCH = 11;
     /** Where the columns start, as shares of the width: number, time, position, radius, swatch, channels, angle. */
@@ -44,7 +47,7 @@ final class KeyframesPanel implements Panel {
     @Override
     public float height(Canvas g, float width) {
         int keyframes = animation.keyframes().size();
-        return MARGIN + TITLE_LINE + LINE * (keyframes == 0 ? 1 : 2 + keyframes) + MARGIN;
+        return MARGIN + TITLE_LINE + (keyframes == 0 ? LINE : 2 * LINE + ROW * keyframes) + MARGIN;
     }
 
     @Override
@@ -55,8 +58,7 @@ final class KeyframesPanel implements Panel {
         g.textAlign(Canvas.LEFT, Canvas.TOP);
         g.textFont(fonts.heading);
         g.fill(0);
-        g.text(TextFit.shorten(g, Words.count(keyframes.size(), "keyframe") + ", " + animation.scheme().label()
-                + (keyframes.size() > 1 ? " blend" : ""), room), x, top + MARGIN);
+        g.text(TextFit.shorten(g, title(keyframes.size()), room), x, top + MARGIN);
         float y = top + MARGIN + TITLE_LINE;
         g.textFont(fonts.text);
         if (keyframes.isEmpty()) {
@@ -70,8 +72,8 @@ final class KeyframesPanel implements Panel {
         y += LINE;
         g.fill(NOTE_COLOUR);
         TableRow.draw(g, HEADS, COLUMNS, x, y, room);
+        y += LINE;
         for (int i = 0; i < keyframes.size(); i++) {
-            y += LINE;
             Keyframe k = keyframes.get(i);
             g.fill(i == animation.selected() ? NumberedDisk.SELECTED_COLOUR : 0xFF000000);
             TableRow.draw(g, row(i, k), COLUMNS, x, y, room);
@@ -79,9 +81,20 @@ final class KeyframesPanel implements Panel {
             if (k.time() <= animation.time() && (i + 1 == keyframes.size() || keyframes.get(i + 1).time() > animation.time())) {
                 g.stroke(AnimationView.NOW_COLOUR);
                 g.strokeWeight(2);
-                g.line(x, y + LINE - 1, x + room, y + LINE - 1);
+                g.line(x, y + ROW - 1.5f, x + room, y + ROW - 1.5f);
+                g.noStroke();
             }
+            y += ROW;
         }
+    }
+
+    /** How many keyframes, and what blends them ('g'): "5 keyframes: global polynomial". */
+    private String title(int keyframes) {
+        if (keyframes == 0) {
+            return "No keyframes yet";
+        }
+        return Words.count(keyframes, "keyframe") + ": " + (animation.scheme() == KeyframeBlend.Scheme.GLOBAL
+                ? "global polynomial" : "local cubics");
     }
 
     /** Keyframe i's cells, the swatch's empty: its disk is drawn there. */
