@@ -41,6 +41,7 @@ public final class TouchKeys {
         } else {
             buttons.add(button("lesson", Key.typed('l')));
         }
+        buttons.add(button("panels", Key.typed('h')));
         buttons.add(button("open", Key.typed('o')));
         buttons.add(button("snap", Key.typed('p')));
         buttons.add(button("copy link", Key.typed(LINK)));

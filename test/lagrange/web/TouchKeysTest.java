@@ -34,7 +34,7 @@ class TouchKeysTest {
             }
             assertTrue(keys.containsAll(MODE_KEYS.get(mode)), "mode " + mode + " reaches its keys: " + keys);
             assertTrue(keys.containsAll(Set.of(Key.typed(Key.TAB), Key.typed('p'), Key.typed('o'), Key.typed('l'),
-                    Key.typed(TouchKeys.LINK))), "mode " + mode + " reaches the keys of every mode");
+                    Key.typed('h'), Key.typed(TouchKeys.LINK))), "mode " + mode + " reaches the keys of every mode");
             assertEquals(Key.typed(Key.TAB), buttons.get(0).key(), "the mode's button first");
         }
     }
