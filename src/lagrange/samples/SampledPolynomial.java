@@ -21,7 +21,8 @@ public final class SampledPolynomial {
 
     /**
      * P through (nodes[i], f(nodes[i]) + offsets[i]) at each of {@code xs}, by {@code method}, with
-     * the Lebesgue constant {@code lebesgue} of the nodes (see {@link #lebesgue(double[], double[])}).
+     * the Lebesgue constant {@code lebesgue} of the nodes (see {@link #lebesgue(double[], double[])});
+     * {@code xs}, the plotted columns, are at least one.
      * O(n^2) per column iteratively, O(2^n) recursively.
      */
     SampledPolynomial(SampledFunction f, double[] nodes, double[] offsets, double[] xs, Method method,
@@ -35,16 +36,16 @@ public final class SampledPolynomial {
         Neville.sample(method, this.nodes, data, xs, curve);
         errors = new double[xs.length];
         double largest = 0;
-        double where = xs.length > 0 ? xs[0] : Double.NaN;
+        int worst = 0;
         for (int k = 0; k < xs.length; k++) {
             errors[k] = Math.abs(curve[k] - f.at(xs[k]));
-            if (errors[k] > largest) {
-                where = xs[k];
-            }
             largest = Math.max(largest, errors[k]);
+            if (errors[k] > errors[worst]) {
+                worst = k;
+            }
         }
         maxError = largest;
-        maxErrorX = where;
+        maxErrorX = xs[worst];
         this.lebesgue = lebesgue;
     }
 

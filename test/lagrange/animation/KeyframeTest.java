@@ -88,4 +88,11 @@ class KeyframeTest {
         assertTrue(disk.contains(112, 116), "distance 20, on the border (3-4-5 triangle)");
         assertFalse(disk.contains(112, 116.5));
     }
+
+    @Test
+    void degreesAreTheAngleAsTheWindowShowsIt() {
+        Keyframe turned = Keyframe.userMade(0, 0, 0, 10, 0, 0, 0, Math.PI / 12);
+        assertEquals(15, turned.degrees(), 1e-12, "one press of a");
+        assertEquals(-90, turned.withAngle(-Math.PI / 2).degrees(), 1e-12);
+    }
 }

@@ -214,4 +214,31 @@ class FunctionSamplesTest {
         assertTrue(mode.restore(new SamplesState(SampledFunction.ABS, NodeSet.EQUISPACED, 2, Method.ITERATIVE,
                 List.of(0.0, 0.5 + 1e-9))).startsWith("offsets[1] is"));
     }
+
+    @Test
+    void theLargestErrorIsWhereItsColumnIs() {
+        for (char key : new char[] {' ', 'c', 'f'}) {
+            mode.key(key, 0, 0);
+            SampledPolynomial p = mode.polynomial();
+            int first = 0;
+            while (p.errors()[first] != p.maxError()) {
+                first++;
+            }
+            assertEquals(mode.columns()[first], p.maxErrorX(), 0, "the leftmost column of the largest error, after " + key);
+        }
+        mode.key('c', 0, 0);
+        mode.key('f', 0, 0); // back to Runge at equispaced nodes: the swing next to the ends
+        assertEquals(0.94, Math.abs(mode.polynomial().maxErrorX()), 0.01);
+    }
+
+    @Test
+    void draggedCountsTheSamplesOffF() {
+        assertEquals(0, mode.dragged());
+        assertEquals("", mode.restore(new SamplesState(SampledFunction.RUNGE, NodeSet.EQUISPACED, 3, Method.ITERATIVE,
+                List.of(0.25, 0.0, -0.5))));
+        assertEquals(2, mode.dragged());
+        assertEquals("", mode.restore(new SamplesState(SampledFunction.SIN, NodeSet.CHEBYSHEV, FunctionSamples.MAX_NODES,
+                Method.ITERATIVE, List.of())));
+        assertEquals(0, mode.dragged(), "all forty nodes, none dragged");
+    }
 }
