@@ -36,7 +36,11 @@ class ModePanelsBesideTest {
 
     /** The texts drawn in the column of a 1280 x 720 frame, after checking that each lies whole in it and is not cut. */
     private List<String> column(Frame.Content content) {
-        DrawnScene drawn = DrawnScene.of(content, WIDTH, HEIGHT);
+        return column(content, WIDTH, HEIGHT);
+    }
+
+    private List<String> column(Frame.Content content, int width, int height) {
+        DrawnScene drawn = DrawnScene.of(content, width, height);
         Layout layout = new Frame(Offscreen.HEADER, Offscreen.FONTS).layout(drawn, content);
         assertTrue(layout.wide());
         List<String> texts = new ArrayList<>();
@@ -44,8 +48,9 @@ class ModePanelsBesideTest {
             if (text.left() < layout.columnX()) {
                 continue;
             }
-            assertTrue(text.right() <= WIDTH - Column.GAP * layout.columnScale() + 0.5, "\"" + text.text() + "\" reaches past the column");
-            assertTrue(text.bottom() <= HEIGHT, "\"" + text.text() + "\" below the window");
+            double right = layout.columnX() + (layout.columnWidth() - Column.GAP) * layout.columnScale();
+            assertTrue(text.right() <= right + 0.5, "\"" + text.text() + "\" reaches past the column");
+            assertTrue(text.bottom() <= height, "\"" + text.text() + "\" below the window");
             assertFalse(text.text().contains(TextFit.ELLIPSIS), "\"" + text.text() + "\" is cut to fit");
             assertFalse(text.text().contains("NaN") || text.text().contains("Infinity"), text.text());
             texts.add(text.text());
@@ -162,5 +167,37 @@ class ModePanelsBesideTest {
                 assertTrue(bottom >= Column.GAP + height - 2 * 17, mode + ": " + bottom + " leaves a line empty of " + height);
             }
         }
+    }
+
+    /**
+     * In the narrowest wide window (1.3 times wider than tall: a column of 400 units) with the
+     * longest figures a user can make (ten points, ten keyframes turned and grown, 40 nodes
+     * with a dragged sample) no text is cut.
+     */
+    @Test
+    void theNarrowestWideWindowCutsNoFigure() {
+        for (int t = 20; models.plot.count() < 10; t += 57) {
+            models.plot.key('.', t, 130 + models.plot.count() * 37);
+        }
+        for (int k = 0; k < 10; k++) {
+            models.animation.press(60 + 50 * k, 150 + 25 * k);
+            models.animation.release();
+            for (int turn = 0; turn < 30; turn++) {
+                models.animation.key('A', 0, 0);
+            }
+        }
+        for (int n = 11; n < FunctionSamples.MAX_NODES; n++) {
+            models.samples.key('.', 0, 0);
+        }
+        models.samples.press(models.samples.frame().pixelX(models.samples.polynomial().node(0)),
+                models.samples.frame().pixelY(models.samples.function(), models.samples.polynomial().datum(0)));
+        models.samples.drag(0, 200);
+        models.samples.release();
+        assertEquals(1, models.samples.dragged());
+        List<String> plot = column(content(0, false), 1300, 1000);
+        assertEquals(10, plot.stream().filter(t -> t.matches("P\\d")).count(), "ten rows: " + plot);
+        List<String> keyframes = column(content(2, false), 1300, 1000);
+        assertTrue(keyframes.contains("10 keyframes: global polynomial"), keyframes.toString());
+        assertTrue(has(column(content(3, false), 1300, 1000), "1 sample dragged off f"));
     }
 }
