@@ -200,4 +200,21 @@ class ModePanelsBesideTest {
         assertTrue(keyframes.contains("10 keyframes: global polynomial"), keyframes.toString());
         assertTrue(has(column(content(3, false), 1300, 1000), "1 sample dragged off f"));
     }
+
+    /** While a lesson page's answer is the weights, the plot's rows keep them back, as the pyramid's do, and the height stays. */
+    @Test
+    void theWeightsWaitForEnterWhereTheyAreAPagesAnswer() {
+        models.plot.hover(300, 300);
+        Panel weights = models.views.get(0).panels(true).get(0);
+        Panel withheld = weights.withoutWeights();
+        DrawnScene drawn = new DrawnScene(600, 600);
+        assertEquals(weights.height(drawn, 384), withheld.height(drawn, 384), "nothing moves on ENTER");
+        withheld.draw(drawn, 0, 0, 384);
+        List<String> texts = drawn.texts.stream().map(DrawnScene.Text::text).toList();
+        ProbeValues values = models.plot.pyramid().atProbe();
+        for (int i = 0; i < values.n(); i++) {
+            assertFalse(texts.contains(values.weightText(i)), "w" + i + " kept back: " + texts);
+        }
+        assertTrue(texts.contains("the weights: the page's answer, ENTER shows them"), texts.toString());
+    }
 }
