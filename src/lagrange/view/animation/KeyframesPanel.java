@@ -93,6 +93,9 @@ final class KeyframesPanel implements Panel {
         if (keyframes == 0) {
             return "No keyframes yet";
         }
+        if (keyframes == 1) {
+            return "1 keyframe: standing still"; // as the status says: one pose blends nothing
+        }
         return Words.count(keyframes, "keyframe") + ": " + (animation.scheme() == KeyframeBlend.Scheme.GLOBAL
                 ? "global polynomial" : "local cubics");
     }
