@@ -16,11 +16,13 @@ public final class SampledPolynomial {
     private final double[] curve;
     private final double[] errors;
     private final double maxError;
+    private final double maxErrorX;
     private final double lebesgue;
 
     /**
      * P through (nodes[i], f(nodes[i]) + offsets[i]) at each of {@code xs}, by {@code method}, with
-     * the Lebesgue constant {@code lebesgue} of the nodes (see {@link #lebesgue(double[], double[])}).
+     * the Lebesgue constant {@code lebesgue} of the nodes (see {@link #lebesgue(double[], double[])});
+     * {@code xs}, the plotted columns, are at least one.
      * O(n^2) per column iteratively, O(2^n) recursively.
      */
     SampledPolynomial(SampledFunction f, double[] nodes, double[] offsets, double[] xs, Method method,
@@ -34,11 +36,16 @@ public final class SampledPolynomial {
         Neville.sample(method, this.nodes, data, xs, curve);
         errors = new double[xs.length];
         double largest = 0;
+        int worst = 0;
         for (int k = 0; k < xs.length; k++) {
             errors[k] = Math.abs(curve[k] - f.at(xs[k]));
             largest = Math.max(largest, errors[k]);
+            if (errors[k] > errors[worst]) {
+                worst = k;
+            }
         }
         maxError = largest;
+        maxErrorX = xs[worst];
         this.lebesgue = lebesgue;
     }
 
@@ -85,6 +92,11 @@ public final class SampledPolynomial {
     /** The largest error over the columns, in f's units. */
     public double maxError() {
         return maxError;
+    }
+
+    /** The x of the column where the error is largest (the leftmost of equal ones), in f's units. */
+    public double maxErrorX() {
+        return maxErrorX;
     }
 
     /** The nodes' Lebesgue constant over the columns. */
