@@ -9,8 +9,8 @@ import lagrange.draw.Face;
  * The column of panels: beside the stage in a wide window, a band below it in a square one.
  * Panels are stacked from the top at the column's own scale and clipped to it, so that none
  * ever reaches over the drawing. Where they need more room than the column has, the first that
- * does not fit shows what it can in whole lines, and the column's last line says that more
- * follows and how to see it: nothing is cut off unsaid (issue 27, item 2).
+ * does not fit shows what it can (a smaller form of it, or whole lines), and the column's last
+ * line says that more follows and how to see it: nothing is cut off unsaid (issue 27, item 2).
  */
 public final class Column {
 
@@ -65,9 +65,12 @@ public final class Column {
         float top = GAP;
         for (Panel panel : panels) {
             float needed = panel.height(g, inner);
-            if (top + needed > room) { // what fits of it in whole lines, then that more follows
-                float shown = panel.wholeLinesIn(g, inner, room - top);
-                if (shown > 0) {
+            if (top + needed > room) { // a smaller form of it, or what fits in whole lines; then that more follows
+                Panel smaller = panel.within(g, inner, room - top);
+                float shown = smaller != null ? 0 : panel.wholeLinesIn(g, inner, room - top);
+                if (smaller != null) {
+                    smaller.draw(g, GAP, top, inner);
+                } else if (shown > 0) {
                     g.clip(0, top, width, shown);
                     panel.draw(g, GAP, top, inner);
                     g.clip(0, 0, width, height);

@@ -25,6 +25,15 @@ public interface Panel {
     }
 
     /**
+     * A smaller form of this panel that fits {@code room} units of a column {@code width} wide,
+     * leaving out what it can best do without (the pyramid: rows far from the chosen level), for
+     * a column too short for it whole; null where it has none, which is the default.
+     */
+    default Panel within(Canvas g, float width, float room) {
+        return null;
+    }
+
+    /**
      * Whether this panel waits for ENTER to show Lagrange weights as its answer (a lesson page's
      * caption on practice 3 and 4): until then the column's other panels keep theirs back
      * ({@link #withoutWeights}), or the pyramid would give the answer away.

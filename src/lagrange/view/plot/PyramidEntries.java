@@ -30,14 +30,16 @@ final class PyramidEntries {
     private final int methodColour;
     private final int rows;
     private final int lines;
+    private final float title;
 
-    /** The entries of {@code rows} rows around {@code level}, each on {@code lines} lines. */
-    PyramidEntries(ProbeValues values, int level, int methodColour, int rows, int lines) {
+    /** The entries of {@code rows} rows around {@code level}, each on {@code lines} lines, under a title {@code title} high. */
+    PyramidEntries(ProbeValues values, int level, int methodColour, int rows, int lines, float title) {
         this.values = values;
         this.level = level;
         this.methodColour = methodColour;
         this.rows = rows;
         this.lines = lines;
+        this.title = title;
     }
 
     /** The lowest row shown: rows lowest..lowest+rows-1 hold the chosen level and the one below. */
@@ -89,7 +91,7 @@ final class PyramidEntries {
         g.textFont(PyramidPanel.SMALL);
         int lowest = lowestRow(n, level, rows);
         int highest = lowest + rows - 1;
-        float rowsTop = top + PyramidPanel.MARGIN + 2 * PyramidPanel.LINE;
+        float rowsTop = top + PyramidPanel.MARGIN + title;
         g.textAlign(Canvas.CENTER, Canvas.TOP);
         for (int j = highest; j >= lowest; j--) {
             float y = rowsTop + (highest - j) * rowHeight(lines);

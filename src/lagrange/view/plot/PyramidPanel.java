@@ -36,6 +36,8 @@ public final class PyramidPanel implements Panel {
     private final StillLayer still;
     /** False while a lesson page's answer is these weights and waits for ENTER. */
     private final boolean weightsShown;
+    /** Lines of the title: 2, or 1 (without what s and the weights are) where the panel must be as low as it goes. */
+    private final int titleLines;
     /** The width {@link #lines} was measured for. */
     private float linesWidth = Float.NaN;
     private int lines;
@@ -52,23 +54,42 @@ public final class PyramidPanel implements Panel {
      * text, and each text the browser's canvas draws costs it more than the numbers it shows.
      */
     PyramidPanel(ProbeValues values, int level, int methodColour, int mostRows, StillLayer still) {
-        this(values, level, methodColour, mostRows, still, true);
+        this(values, level, methodColour, mostRows, still, true, 2);
     }
 
     private PyramidPanel(ProbeValues values, int level, int methodColour, int mostRows, StillLayer still,
-            boolean weightsShown) {
+            boolean weightsShown, int titleLines) {
         this.values = values;
         this.level = level;
         this.methodColour = methodColour;
         this.mostRows = mostRows;
         this.still = still;
         this.weightsShown = weightsShown;
+        this.titleLines = titleLines;
     }
 
     /** The same pyramid, its row of weights saying that ENTER shows them: its height stays, so nothing moves on ENTER. */
     @Override
     public Panel withoutWeights() {
-        return new PyramidPanel(values, level, methodColour, mostRows, still, false);
+        return new PyramidPanel(values, level, methodColour, mostRows, still, false, titleLines);
+    }
+
+    /**
+     * Fewer rows around the chosen level, as many as fit {@code room}, and at the last the
+     * chosen level alone under a one-line title (below the stage of a 600 x 600 window, five
+     * points' pyramid keeps one row, ten points' the one-line title too): null where not even
+     * that fits.
+     */
+    @Override
+    public Panel within(Canvas g, float width, float room) {
+        for (int rows = rows() - 1; rows >= 0; rows--) {
+            PyramidPanel fewer = new PyramidPanel(values, level, methodColour, Math.max(rows, 1), still, weightsShown,
+                    rows == 0 ? 1 : 2);
+            if (fewer.height(g, width) <= room) {
+                return fewer;
+            }
+        }
+        return null;
     }
 
     private int rows() {
@@ -105,10 +126,10 @@ public final class PyramidPanel implements Panel {
         return most;
     }
 
-    /** A title of two lines, the rows shown, two lines of weights. */
+    /** The title's lines, the rows shown, two lines of weights. */
     @Override
     public float height(Canvas g, float width) {
-        return MARGIN + 2 * LINE + rows() * PyramidEntries.rowHeight(cellLines(g, width)) + 2 * LINE + MARGIN;
+        return MARGIN + titleLines * LINE + rows() * PyramidEntries.rowHeight(cellLines(g, width)) + 2 * LINE + MARGIN;
     }
 
     /**
@@ -118,7 +139,8 @@ public final class PyramidPanel implements Panel {
      */
     @Override
     public void draw(Canvas g, float left, float top, float width) {
-        PyramidEntries entries = new PyramidEntries(values, level, methodColour, rows(), cellLines(g, width));
+        PyramidEntries entries = new PyramidEntries(values, level, methodColour, rows(), cellLines(g, width),
+                titleLines * LINE);
         boolean labelsKept = values.weightsKept();
         if (!drawStillLayer(g, left, top, width, entries, labelsKept)) {
             drawStill(g, left, top, width, entries, labelsKept);
@@ -147,7 +169,7 @@ public final class PyramidPanel implements Panel {
         }
         int lines = cellLines(g, width);
         // all the still part is drawn from: the cells' places, shades and colours, the kept texts
-        Object[] key = {left, top, width, values.n(), level, rows(), lines, methodColour, weightsShown,
+        Object[] key = {left, top, width, values.n(), level, rows(), lines, titleLines, methodColour, weightsShown,
             labelsKept ? labelNumbers() : null, entries.keptTexts()};
         return still.draw(g, left, top, width, height(g, width), key,
                 layer -> drawStill(layer, left, top, width, entries, labelsKept));
@@ -164,7 +186,7 @@ public final class PyramidPanel implements Panel {
         return new Object[] {values.t(), values.weightSum(), weights};
     }
 
-    /** The title's two lines, and under the rows the weights (or, on a lesson page, that ENTER shows them). */
+    /** The title's lines, and under the rows the weights (or, on a lesson page, that ENTER shows them). */
     private void labels(Canvas g, float left, float top, float width) {
         int n = values.n();
         g.textFont(SMALL);
@@ -172,10 +194,12 @@ public final class PyramidPanel implements Panel {
         g.textAlign(Canvas.LEFT, Canvas.TOP);
         g.text(TextFit.shorten(g, "Neville's pyramid at t* = " + ShortNumbers.decimal(values.t()) + ", level "
                 + level + " of " + (n - 1), width - 2 * MARGIN), left + MARGIN, top + MARGIN);
-        g.text(TextFit.shorten(g, "s = (t* - ti) / (ti+j - ti); under each Pi its weight wi(t*), sum "
-                + ShortNumbers.decimal(values.weightSum()), width - 2 * MARGIN), left + MARGIN, top + MARGIN + LINE);
+        if (titleLines == 2) {
+            g.text(TextFit.shorten(g, "s = (t* - ti) / (ti+j - ti); under each Pi its weight wi(t*), sum "
+                    + ShortNumbers.decimal(values.weightSum()), width - 2 * MARGIN), left + MARGIN, top + MARGIN + LINE);
+        }
         float slot = (width - 2 * MARGIN) / n;
-        float weightsTop = top + MARGIN + 2 * LINE + rows() * PyramidEntries.rowHeight(cellLines(g, width));
+        float weightsTop = top + MARGIN + titleLines * LINE + rows() * PyramidEntries.rowHeight(cellLines(g, width));
         g.textAlign(Canvas.CENTER, Canvas.TOP);
         if (!weightsShown) {
             g.fill(BELOW_TEXT);
