@@ -215,12 +215,7 @@ public final class FunctionSamples implements Mode {
 
     /** Whether some sample is off f. */
     public boolean hasOffsets() {
-        for (int i = 0; i < n; i++) {
-            if (offsets[i] != 0) {
-                return true;
-            }
-        }
-        return false;
+        return dragged() > 0;
     }
 
     /** The sample a held button drags, or -1. */
