@@ -121,7 +121,7 @@ class HeaderLayoutTest {
     void aLongTitleNameAndStatusStayLeftOfThePictureAndInsideTheWindow() throws Exception {
         Files.writeString(data.resolve(Header.AUTHOR_FILE), new JsonObject()
                 .put("title", "A title far too long for one line, ".repeat(5))
-                .put("name", "N".repeat(300)).toString());
+                .put("name", "N".repeat(Opener.MAX_MESSAGE)).toString()); // the longest name taken whole
         for (View view : longestStatuses()) {
             PGraphics g = drawHeader(view, "snapped pictures/P000.jpg and P000.json");
             int left = Header.pictureLeft(g.width);
