@@ -1,5 +1,9 @@
 package lagrange.view;
 
+import static lagrange.view.JsonTrees.REMOVE;
+import static lagrange.view.JsonTrees.json;
+import static lagrange.view.JsonTrees.paths;
+import static lagrange.view.JsonTrees.with;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -8,7 +12,6 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
@@ -36,7 +39,6 @@ class FilesPropertiesTest {
     /** Fields the sketch derives or does not read back: the snapshot need not repeat them. */
     private static final Set<String> NOT_READ = Set.of("title", "tableau", "weights", "format", "maxError", "lebesgue",
             "view");
-    private static final Object REMOVE = new Object();
 
     /** The valid files: every example, and each mode's snapshot in a fresh window. */
     private static final List<Map<?, ?>> VALID = valid();
@@ -63,72 +65,6 @@ class FilesPropertiesTest {
         VALID.forEach(tree -> paths(tree, List.of(), new ArrayList<>()).forEach(path -> path.stream()
                 .filter(String.class::isInstance).forEach(key -> names.add((String) key))));
         return names;
-    }
-
-    /** Every path from the root to a value: keys of objects and indices of arrays. */
-    private static List<List<Object>> paths(Object tree, List<Object> at, List<List<Object>> into) {
-        if (tree instanceof Map<?, ?> map) {
-            map.forEach((key, value) -> {
-                List<Object> path = new ArrayList<>(at);
-                path.add(key);
-                into.add(path);
-                paths(value, path, into);
-            });
-        } else if (tree instanceof List<?> list) {
-            for (int i = 0; i < list.size(); i++) {
-                List<Object> path = new ArrayList<>(at);
-                path.add(i);
-                into.add(path);
-                paths(list.get(i), path, into);
-            }
-        }
-        return into;
-    }
-
-    /** A copy of {@code tree} with the value at {@code path} replaced (or removed). */
-    @SuppressWarnings("unchecked")
-    private static Object with(Object tree, List<Object> path, Object value) {
-        if (path.isEmpty()) {
-            return value;
-        }
-        Object key = path.get(0);
-        List<Object> rest = path.subList(1, path.size());
-        if (tree instanceof Map<?, ?> map) {
-            Map<Object, Object> copy = new LinkedHashMap<>((Map<Object, Object>) map);
-            if (rest.isEmpty() && value == REMOVE) {
-                copy.remove(key);
-            } else {
-                copy.put(key, with(map.get(key), rest, value));
-            }
-            return copy;
-        }
-        List<Object> copy = new ArrayList<>((List<Object>) tree);
-        int i = (Integer) key;
-        if (rest.isEmpty() && value == REMOVE) {
-            copy.remove(i);
-        } else {
-            copy.set(i, with(copy.get(i), rest, value));
-        }
-        return copy;
-    }
-
-    /** The tree as JSON text. */
-    private static String json(Object tree) {
-        if (tree instanceof Map<?, ?> map) {
-            List<String> members = new ArrayList<>();
-            map.forEach((k, v) -> members.add(json(k) + ": " + json(v)));
-            return "{" + String.join(", ", members) + "}";
-        }
-        if (tree instanceof List<?> list) {
-            return "[" + String.join(", ", list.stream().map(FilesPropertiesTest::json).toList()) + "]";
-        }
-        if (tree instanceof String text) {
-            StringBuilder quoted = new StringBuilder("\"");
-            text.chars().forEach(c -> quoted.append(c == '"' || c == '\\' ? "\\" + (char) c
-                    : c < 0x20 ? String.format("\\u%04x", c) : String.valueOf((char) c)));
-            return quoted.append('"').toString();
-        }
-        return String.valueOf(tree);
     }
 
     @Provide

@@ -103,14 +103,7 @@ public class FrameBenchmark {
         pyramidView = pyramidPlot(fonts);
 
         // Part B: 30 clicked points, refined MAX_LEVELS times.
-        SubdivisionCurve curve = new SubdivisionCurve(Layout.STAGE, Layout.STAGE);
-        for (double[] p : SubdivisionBenchmark.zigzag(30)) {
-            curve.press(p[0], p[1]);
-            curve.release();
-        }
-        while (curve.levels() < Subdivision.MAX_LEVELS) {
-            curve.key('R', 0, 0);
-        }
+        SubdivisionCurve curve = refinedCurve();
         if (curve.refined().length != (30 - 1) * (1 << Subdivision.MAX_LEVELS) + 1) {
             throw new IllegalStateException("Part B is not at 30 points, MAX_LEVELS");
         }
@@ -153,6 +146,19 @@ public class FrameBenchmark {
         pyramidPress = new double[] {plot.t(4), plot.y(4)};
         plot.press(pyramidPress[0], pyramidPress[1]);
         return new FunctionPlotView(plot, fonts);
+    }
+
+    /** 30 clicked points (SubdivisionBenchmark's zigzag), refined MAX_LEVELS times. */
+    private static SubdivisionCurve refinedCurve() {
+        SubdivisionCurve curve = new SubdivisionCurve(Layout.STAGE, Layout.STAGE);
+        for (double[] p : SubdivisionBenchmark.zigzag(30)) {
+            curve.press(p[0], p[1]);
+            curve.release();
+        }
+        while (curve.levels() < Subdivision.MAX_LEVELS) {
+            curve.key('R', 0, 0);
+        }
+        return curve;
     }
 
     private PGraphicsJava2D frame(View view, double[] press, int index) {
@@ -225,14 +231,7 @@ public class FrameBenchmark {
      */
     @Setup
     public void curveSchemes() {
-        SubdivisionCurve curve = new SubdivisionCurve(Layout.STAGE, Layout.STAGE);
-        for (double[] p : SubdivisionBenchmark.zigzag(30)) {
-            curve.press(p[0], p[1]);
-            curve.release();
-        }
-        while (curve.levels() < Subdivision.MAX_LEVELS) {
-            curve.key('R', 0, 0);
-        }
+        SubdivisionCurve curve = refinedCurve();
         curve.key('j', 0, 0);
         curve.key('g', 0, 0);
         if (!curve.settings().shows(lagrange.curve.Scheme.J_SPLINE)
