@@ -7,14 +7,17 @@ import java.math.MathContext;
 import java.util.function.Function;
 
 /**
- * What the overflow tests share: the double range's edge, and Lagrange's weights in exact rational
- * arithmetic (BigDecimal) on the very doubles given, to check the computed weights against.
+ * What the overflow and tableau tests share: the double range's edge, and Lagrange's weights and
+ * form in exact rational arithmetic (BigDecimal) on the very doubles given, to check the computed
+ * weights and values against.
  */
 final class NevilleExact {
 
     static final double MAX = Double.MAX_VALUE;
     /** The unit round-off of double, 2^-53: each operation errs by at most this, relatively. */
     static final double ROUNDING = Math.ulp(1.0) / 2;
+    /** Round-off of a few dozen double operations, relative to the size of the terms. */
+    static final double RELATIVE = 1e-12;
     private static final MathContext EXACT_ENOUGH = new MathContext(60);
 
     private NevilleExact() {
@@ -44,5 +47,25 @@ final class NevilleExact {
             }
         }
         return numerator.divide(denominator, EXACT_ENOUGH);
+    }
+
+    /** max |ps| times the sum of the exact |w[i](t)|, the size of the terms P(t) is summed from. */
+    static double termMagnitude(double[] ts, double[] ps, double t) {
+        double largest = 0;
+        double weights = 0;
+        for (int i = 0; i < ts.length; i++) {
+            largest = Math.max(largest, Math.abs(ps[i]));
+            weights += exactWeight(ts, i, t).abs().doubleValue();
+        }
+        return largest * weights;
+    }
+
+    /** The Lagrange form sum of ps[i] w[i](t), in exact rationals: the polynomial's closed form. */
+    static double exactValue(double[] ts, double[] ps, double t) {
+        BigDecimal sum = BigDecimal.ZERO;
+        for (int i = 0; i < ts.length; i++) {
+            sum = sum.add(new BigDecimal(ps[i]).multiply(exactWeight(ts, i, t)));
+        }
+        return sum.doubleValue();
     }
 }

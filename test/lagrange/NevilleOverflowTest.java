@@ -1,12 +1,13 @@
 package lagrange;
 
 import static lagrange.NevilleExact.MAX;
+import static lagrange.NevilleExact.RELATIVE;
 import static lagrange.NevilleExact.assertWeightsExact;
-import static lagrange.NevilleExact.exactWeight;
+import static lagrange.NevilleExact.exactValue;
+import static lagrange.NevilleExact.termMagnitude;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
-import java.math.BigDecimal;
 import lagrange.Neville.Method;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -18,13 +19,10 @@ import org.junit.jupiter.params.provider.CsvSource;
  * ({@link NevilleOverflowRefusalTest}); the weights are in {@link NevilleOverflowWeightsTest}. Each
  * case was NaN or infinite before. Where the answer is a small dyadic rational it must come out
  * exactly; elsewhere it is checked against exact rational arithmetic (BigDecimal) on the very
- * doubles given, to the round-off of the operations: {@link #RELATIVE} of the size of the terms the
- * value is summed from, or for a weight 4n roundings of itself.
+ * doubles given, to the round-off of the operations: {@link NevilleExact#RELATIVE} of the size of
+ * the terms the value is summed from, or for a weight 4n roundings of itself.
  */
 class NevilleOverflowTest {
-
-    /** Round-off of a few dozen double operations, relative to the size of the terms. */
-    static final double RELATIVE = 1e-12;
 
     /** The polynomial's value by every route the class offers, sample both ways and the tableau's apex. */
     private static double[] everyWay(double[] ts, double[] ps, double t) {
@@ -160,25 +158,5 @@ class NevilleOverflowTest {
         double t = 1e150;
         // p(t) = 1 + 4t - 7/2 t (t - 1), dominated by -7/2 t^2 = -3.5e300
         assertEveryWay(exactValue(ts, ps, t), ts, ps, t, RELATIVE * termMagnitude(ts, ps, t));
-    }
-
-    /** max |ps| times the sum of the exact |w[i](t)|, the size of the terms P(t) is summed from. */
-    static double termMagnitude(double[] ts, double[] ps, double t) {
-        double largest = 0;
-        double weights = 0;
-        for (int i = 0; i < ts.length; i++) {
-            largest = Math.max(largest, Math.abs(ps[i]));
-            weights += exactWeight(ts, i, t).abs().doubleValue();
-        }
-        return largest * weights;
-    }
-
-    /** The Lagrange form sum of ps[i] w[i](t), in exact rationals: the polynomial's closed form. */
-    static double exactValue(double[] ts, double[] ps, double t) {
-        BigDecimal sum = BigDecimal.ZERO;
-        for (int i = 0; i < ts.length; i++) {
-            sum = sum.add(new BigDecimal(ps[i]).multiply(exactWeight(ts, i, t)));
-        }
-        return sum.doubleValue();
     }
 }

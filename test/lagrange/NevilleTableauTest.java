@@ -43,8 +43,8 @@ class NevilleTableauTest {
                 double[] ts = Arrays.copyOfRange(LECTURE_TS, i, i + j + 1);
                 double[] ps = Arrays.copyOfRange(LECTURE_PS, i, i + j + 1);
                 // the closed (Lagrange) form of the run's polynomial, in exact rationals
-                double expected = NevilleOverflowTest.exactValue(ts, ps, t);
-                double tolerance = NevilleOverflowTest.RELATIVE * NevilleOverflowTest.termMagnitude(ts, ps, t);
+                double expected = NevilleExact.exactValue(ts, ps, t);
+                double tolerance = NevilleExact.RELATIVE * NevilleExact.termMagnitude(ts, ps, t);
                 assertEquals(expected, tableau[j][i], tolerance, "tableau[" + j + "][" + i + "]");
             }
         }
