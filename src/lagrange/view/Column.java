@@ -67,7 +67,7 @@ public final class Column {
             float needed = panel.height(g, inner);
             if (top + needed > room) { // a smaller form of it, or what fits in whole lines; then that more follows
                 Panel smaller = panel.within(g, inner, room - top);
-                float shown = smaller != null ? 0 : panel.wholeLinesIn(g, inner, room - top);
+                float shown = panel.wholeLinesIn(g, inner, room - top);
                 if (smaller != null) {
                     smaller.draw(g, GAP, top, inner);
                 } else if (shown > 0) {

@@ -85,6 +85,9 @@ public final class PyramidPanel implements Panel {
         for (int rows = rows() - 1; rows >= 0; rows--) {
             PyramidPanel fewer = new PyramidPanel(values, level, methodColour, Math.max(rows, 1), still, weightsShown,
                     rows == 0 ? 1 : 2);
+            // an entry's lines depend on the values and the width alone: measured once, not again for each form
+            fewer.lines = cellLines(g, width);
+            fewer.linesWidth = width;
             if (fewer.height(g, width) <= room) {
                 return fewer;
             }
